@@ -101,9 +101,9 @@ class Scanner {
 
   // `&...;` at i, inside [i, end). Returns where the reference ends.
   std::size_t reference(std::size_t i, std::size_t end) {
-    std::size_t semi = t_.find(';', i);
     std::size_t stop = std::min(end, i + 16);
-    if (semi == std::string_view::npos || semi >= stop) {
+    std::size_t semi = find_in(";", i, stop);
+    if (semi >= stop) {
       malformed(i, i + 1, "a literal `&` must be written `&amp;`");
       return end;
     }
@@ -133,8 +133,15 @@ class Scanner {
     return end;
   }
 
+  // Searches only [begin, end): searching the rest of the document from every
+  // text node made reading quadratic in the file size.
+  std::size_t find_in(std::string_view what, std::size_t begin, std::size_t end) const {
+    std::size_t at = t_.substr(0, end).find(what, begin);
+    return at == std::string_view::npos ? end : at;
+  }
+
   void references(std::size_t begin, std::size_t end) {
-    for (std::size_t i = t_.find('&', begin); i < end && !fatal_; i = t_.find('&', i)) i = reference(i, end);
+    for (std::size_t i = find_in("&", begin, end); i < end && !fatal_; i = find_in("&", i, end)) i = reference(i, end);
   }
 
   void text(std::size_t begin, std::size_t end) {
@@ -146,7 +153,7 @@ class Scanner {
       return;
     }
     references(begin, end);
-    if (std::size_t cdata_end = t_.find("]]>", begin); cdata_end < end && !fatal_) {
+    if (std::size_t cdata_end = find_in("]]>", begin, end); cdata_end < end && !fatal_) {
       malformed(cdata_end, cdata_end + 3, "`]]>` is not allowed in text: write `]]&gt;`");
     }
   }
