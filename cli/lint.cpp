@@ -142,11 +142,19 @@ int run_lint(int argc, char** argv) {
   std::vector<FileResult> results(files.size());
   parallel_for(files.size(), jobs, [&](std::size_t i) {
     DiagnosticEngine local(common.max_errors);
-    auto playbook = read_source(sources, files[i], local);
-    // Setplays the reader could only partly read are skipped by check(); the
-    // others in the same file are still checked.
-    if (!local.limit_reached()) check(playbook, local, check_options);
-    results[i].setplays = summarize(playbook);
+    // Each setplay is checked as soon as it is read and then dropped, so a
+    // large file costs the memory of one setplay. Its findings wait until
+    // the file is read, so that they follow the reader's, as with check().
+    std::vector<Diagnostic> findings;
+    read_source_each(sources, files[i], local, [&](ir::Setplay&& sp) {
+      // Setplays the reader could only partly read are skipped; the others
+      // in the same file are still checked.
+      if (!local.limit_reached()) check_setplay(sp, files[i], findings, check_options);
+      results[i].setplays.push_back(summarize(sp, files[i]));
+    });
+    if (!local.limit_reached()) {
+      for (Diagnostic& d : findings) local.report(std::move(d));
+    }
     results[i].diagnostics = local.take();
   });
   std::vector<SetplaySummary> all;

@@ -210,13 +210,13 @@ class Encoder {
   }
 
   void decimal(Bytes& out, const ir::DecimalValue& d) {
-    std::visit(Overload{[&](const ir::Number& n) { number(out, n.value); },
+    ir::visit(Overload{[&](const ir::Number& n) { number(out, n.value); },
                         [&](const ir::ParamRef& p) { param(out, p); }},
                d.value);
   }
 
   void integer_value(Bytes& out, const ir::IntegerValue& v) {
-    std::visit(Overload{[&](const ir::Integer& n) { integer(out, n.value); },
+    ir::visit(Overload{[&](const ir::Integer& n) { integer(out, n.value); },
                         [&](const ir::ParamRef& p) { param(out, p); }},
                v.value);
   }
@@ -260,7 +260,7 @@ class Encoder {
 
   void point(Bytes& out, const ir::Point& p) {
     if (!enter()) return;
-    std::visit(Overload{[&](const ir::PtFixed& f) {
+    ir::visit(Overload{[&](const ir::PtFixed& f) {
                           tag(out, spb::kPtFixed);
                           decimal(out, f.x);
                           decimal(out, f.y);
@@ -294,7 +294,7 @@ class Encoder {
     // A point standing for a region is one level, not two.
     if (const auto* p = std::get_if<ir::Point>(&r.value)) return point(out, *p);
     if (!enter()) return;
-    std::visit(Overload{[&](const ir::Point&) {},
+    ir::visit(Overload{[&](const ir::Point&) {},
                         [&](const ir::RegNamed& n) {
                           tag(out, spb::kRegNamed);
                           str(out, n.name);
@@ -328,7 +328,7 @@ class Encoder {
   void action(Bytes& out, const ir::Action& a) {
     if (!enter()) return;
     prefix(out, a.comments);
-    std::visit(
+    ir::visit(
         Overload{[&](const ir::ActPos& x) { tag(out, spb::kActPos), region(out, x.region); },
                  [&](const ir::ActBto& x) {
                    unsigned type = x.type ? 1 + static_cast<unsigned>(*x.type) : 0;
@@ -366,7 +366,7 @@ class Encoder {
                      region(out, *r);
                      return;
                    }
-                   std::visit(Overload{[&](const ir::ObjBall&) { tag(out, spb::kActAttentionBall); },
+                   ir::visit(Overload{[&](const ir::ObjBall&) { tag(out, spb::kActAttentionBall); },
                                        [&](const ir::ObjOppGoal&) { tag(out, spb::kActAttentionOppGoal); },
                                        [&](const ir::ObjOwnGoal&) { tag(out, spb::kActAttentionOwnGoal); },
                                        [&](const ir::PlayerRef& p) {
@@ -398,7 +398,7 @@ class Encoder {
       put_varint(out, cs.size());
       for (const auto& o : cs) condition(out, o);
     };
-    std::visit(Overload{[&](const ir::CondTrue&) { tag(out, spb::kCondTrue); },
+    ir::visit(Overload{[&](const ir::CondTrue&) { tag(out, spb::kCondTrue); },
                         [&](const ir::CondFalse&) { tag(out, spb::kCondFalse); },
                         [&](const ir::CondAnd& x) { operands(spb::kCondAnd, x.operands); },
                         [&](const ir::CondOr& x) { operands(spb::kCondOr, x.operands); },
@@ -454,7 +454,7 @@ class Encoder {
         for (const auto& d : ds->items) directive(out, d);
       }
     };
-    std::visit(Overload{[&](const ir::NextStep& x) { body(spb::kTransNext, x.condition, x.directives, &x.step); },
+    ir::visit(Overload{[&](const ir::NextStep& x) { body(spb::kTransNext, x.condition, x.directives, &x.step); },
                         [&](const ir::Finish& x) { body(spb::kTransFinish, x.condition, x.directives, nullptr); },
                         [&](const ir::Abort& x) { body(spb::kTransAbort, x.condition, x.directives, nullptr); }},
                t.value);

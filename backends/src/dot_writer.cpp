@@ -137,7 +137,7 @@ class Writer {
 
       std::string style = f.reachable ? "" : fmt::format(", color={0}, fontcolor={0}", kGrey);
       for (std::size_t t = 0; t < step.transitions.size(); ++t) {
-        std::visit(Overload{[&](const ir::NextStep& x) {
+        ir::visit(Overload{[&](const ir::NextStep& x) {
                               edges += fmt::format("    {} -> {} [label={}{}];\n", n.step(j), target_of(x.step.value),
                                                    edge_label(x.condition, x.directives, t), style);
                             },

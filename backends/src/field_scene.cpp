@@ -36,7 +36,7 @@ std::optional<double> literal(const ir::DecimalValue& v) {
 }
 
 std::optional<Resolved> resolve(const ir::Point& p, const Env& env) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::PtFixed& f) -> std::optional<Resolved> {
                  auto x = literal(f.x), y = literal(f.y);
                  if (!x || !y) return std::nullopt;
@@ -76,7 +76,7 @@ std::string unresolved_reason(const ir::Region& r) {
 }
 
 std::optional<ResolvedShape> resolve(const ir::Region& r, const Env& env, const geometry::LeagueProfile& league) {
-  return std::visit(
+  return ir::visit(
       Overload{[&](const ir::Point& p) -> std::optional<ResolvedShape> {
                  auto v = resolve(p, env);
                  if (!v) return std::nullopt;
@@ -118,18 +118,18 @@ std::optional<ResolvedShape> resolve(const ir::Region& r, const Env& env, const 
 }
 
 std::string transition_label(const ir::Transition& t) {
-  return std::visit(Overload{[](const ir::NextStep& n) { return "to " + std::to_string(n.step.value); },
+  return ir::visit(Overload{[](const ir::NextStep& n) { return "to " + std::to_string(n.step.value); },
                              [](const ir::Finish&) { return std::string("finish"); },
                              [](const ir::Abort&) { return std::string("abort"); }},
                     t.value);
 }
 
 const std::optional<ir::DirectiveList>& directives_of(const ir::Transition& t) {
-  return std::visit([](const auto& x) -> const std::optional<ir::DirectiveList>& { return x.directives; }, t.value);
+  return ir::visit([](const auto& x) -> const std::optional<ir::DirectiveList>& { return x.directives; }, t.value);
 }
 
 const std::optional<ir::Condition>& condition_of(const ir::Transition& t) {
-  return std::visit([](const auto& x) -> const std::optional<ir::Condition>& { return x.condition; }, t.value);
+  return ir::visit([](const auto& x) -> const std::optional<ir::Condition>& { return x.condition; }, t.value);
 }
 
 class SceneBuilder {
@@ -229,7 +229,7 @@ class SceneBuilder {
   }
 
   void condition(const ir::Condition& c) {
-    std::visit(Overload{[&](const ir::CondAnd& a) { for (const auto& o : a.operands) condition(o); },
+    ir::visit(Overload{[&](const ir::CondAnd& a) { for (const auto& o : a.operands) condition(o); },
                         [&](const ir::CondOr& o) { for (const auto& x : o.operands) condition(x); },
                         [&](const ir::CondNot& n) { condition(*n.operand); },
                         [&](const ir::CondBallPos& b) { region(b.region, RegionUse::condition); },
@@ -262,7 +262,7 @@ class SceneBuilder {
       if (!shape) return;
       arrow(from, Resolved{geometry::centre(shape->shape), shape->estimated}, false, kind, label, what);
     };
-    std::visit(Overload{[&](const ir::ActPos& p) { to_region(p.region, ArrowKind::move); },
+    ir::visit(Overload{[&](const ir::ActPos& p) { to_region(p.region, ArrowKind::move); },
                         [&](const ir::ActDribble& d) { to_region(d.region, ArrowKind::dribble); },
                         [&](const ir::ActBto& b) {
                           if (const auto* r = std::get_if<ir::Region>(&b.target)) return to_region(*r, ArrowKind::kick);
@@ -308,7 +308,7 @@ std::optional<Vec2> ball_after(const ir::Transition& t, const Env& at, const geo
   const auto& d = directives_of(t);
   if (!d) return ball;
   auto visit = [&](auto& self, const ir::Action& a) -> void {
-    std::visit(Overload{[&](const ir::ActBto& b) {
+    ir::visit(Overload{[&](const ir::ActBto& b) {
                           if (const auto* r = std::get_if<ir::Region>(&b.target)) {
                             if (auto s = resolve(*r, at, league)) ball = geometry::centre(s->shape);
                           } else if (const auto& pl = std::get<ir::PlayerList>(b.target); !pl.items.empty()) {

@@ -66,20 +66,20 @@ Node param_use(const ir::ParamRef& p, AtomKind bare) {
 }
 
 Node decimal(const ir::DecimalValue& d) {
-  return std::visit(Overload{[](const ir::Number& n) { return number(n.value); },
+  return ir::visit(Overload{[](const ir::Number& n) { return number(n.value); },
                              [](const ir::ParamRef& p) { return param_use(p, AtomKind::scalar); }},
                     d.value);
 }
 
 Node integer_value(const ir::IntegerValue& v) {
-  return std::visit(Overload{[](const ir::Integer& n) { return integer(n.value); },
+  return ir::visit(Overload{[](const ir::Integer& n) { return integer(n.value); },
                              [](const ir::ParamRef& p) { return param_use(p, AtomKind::scalar); }},
                     v.value);
 }
 
 // Inside `:players` roles are declared in full; elsewhere they are named bare.
 Node player(const ir::PlayerRef& p, bool declaring = false) {
-  return std::visit(Overload{[&](const ir::RoleRef& r) {
+  return ir::visit(Overload{[&](const ir::RoleRef& r) {
                                if (!declaring) return atom(r.name, AtomKind::role);
                                Node f = form("playerRole", p.range);
                                key(f, "roleName", atom(r.name));
@@ -110,7 +110,7 @@ Node point_fixed(const ir::PtFixed& f, SourceRange range) {
 }
 
 Node point(const ir::Point& p) {
-  return std::visit(Overload{[&](const ir::PtFixed& f) { return point_fixed(f, p.range); },
+  return ir::visit(Overload{[&](const ir::PtFixed& f) { return point_fixed(f, p.range); },
                              [&](const ir::PtBall&) {
                                Node n = form("pt", p.range);
                                item(n, atom("ball", AtomKind::marker), "ball");
@@ -146,7 +146,7 @@ Node points(std::span<const ir::Point> ps) {
 }
 
 Node region(const ir::Region& r) {
-  return std::visit(Overload{[&](const ir::Point& p) { return point(p); },
+  return ir::visit(Overload{[&](const ir::Point& p) { return point(p); },
                              [&](const ir::RegNamed& n) {
                                Node f = form("regNamed", r.range);
                                key(f, "name", atom(n.name));
@@ -176,7 +176,7 @@ Node region(const ir::Region& r) {
 }
 
 Node object(const ir::Object& o) {
-  return std::visit(Overload{[&](const ir::ObjBall&) { return form("ball", o.range); },
+  return ir::visit(Overload{[&](const ir::ObjBall&) { return form("ball", o.range); },
                              [&](const ir::ObjOppGoal&) { return form("oppGoal", o.range); },
                              [&](const ir::ObjOwnGoal&) { return form("ownGoal", o.range); },
                              [&](const ir::PlayerRef& p) { return player(p); }},
@@ -199,7 +199,7 @@ Node players_action(std::string_view head, const ir::PlayerList& pl, SourceRange
 
 Node action(const ir::Action& a) {
   const SourceRange at = a.range;
-  Node n = std::visit(
+  Node n = ir::visit(
       Overload{[&](const ir::ActPos& x) { return region_action("pos", x.region, at); },
                [&](const ir::ActBto& x) {
                  Node f = form("bto", at);
@@ -271,7 +271,7 @@ Node comparison(std::string_view head, const ir::Comparison& cmp, SourceRange ra
 
 Node condition(const ir::Condition& c) {
   const SourceRange at = c.range;
-  Node n = std::visit(
+  Node n = ir::visit(
       Overload{[&](const ir::CondTrue&) { return form("true", at); },
                [&](const ir::CondFalse&) { return form("false", at); },
                [&](const ir::CondAnd& x) { return operands("and", x.operands, at); },
@@ -337,7 +337,7 @@ void transition_body(Node& f, const std::optional<ir::Condition>& c, const std::
 }
 
 Node transition(const ir::Transition& t) {
-  Node n = std::visit(Overload{[&](const ir::NextStep& x) {
+  Node n = ir::visit(Overload{[&](const ir::NextStep& x) {
                                  Node f = form("nextStep", t.range);
                                  key(f, "id", integer(x.step.value));
                                  transition_body(f, x.condition, x.directives);
@@ -413,12 +413,6 @@ Node setplay(const ir::Setplay& sp) {
 
 }  // namespace
 
-Tree build_tree(const ir::Playbook& playbook) {
-  Tree tree;
-  tree.setplays.reserve(playbook.setplays.size());
-  for (const auto& sp : playbook.setplays) tree.setplays.push_back(setplay(sp));
-  tree.trailing_comments = &playbook.trailing_comments;
-  return tree;
-}
+Node build_setplay(const ir::Setplay& sp) { return setplay(sp); }
 
 }  // namespace setplay::writer

@@ -1,4 +1,4 @@
-// The canonical form of a playbook as a tree of forms, built once from the IR
+// The canonical form of a setplay as a tree of forms, built once from the IR
 // and rendered by both text writers: the s-expression layout prints it as
 // written, the XML writer maps it by fixed rules (docs/xml-format.md). One IR
 // walk for both keeps the two syntaxes in step.
@@ -55,12 +55,8 @@ struct Arg {
   Node value;
 };
 
-// A playbook: its setplays in order and the comments after them.
-struct Tree {
-  std::vector<Node> setplays;
-  const ir::Comments* trailing_comments = nullptr;
-};
-
-Tree build_tree(const ir::Playbook& playbook);
+// One setplay's tree. Writers build, render and drop one setplay at a time,
+// so that the tree of a large playbook never exists whole.
+Node build_setplay(const ir::Setplay& setplay);
 
 }  // namespace setplay::writer

@@ -57,18 +57,18 @@ class Dumper {
     return fmt::format("param {}{}", p.name, p.written_type ? fmt::format(" ({})", ir::name(*p.written_type)) : "");
   }
   static std::string decimal(const ir::DecimalValue& d) {
-    return std::visit(Overload{[](const ir::Number& n) { return ir::format_number(n.value); },
+    return ir::visit(Overload{[](const ir::Number& n) { return ir::format_number(n.value); },
                                [](const ir::ParamRef& p) { return param(p); }},
                       d.value);
   }
   static std::string integer_value(const ir::IntegerValue& v) {
-    return std::visit(Overload{[](const ir::Integer& n) { return std::to_string(n.value); },
+    return ir::visit(Overload{[](const ir::Integer& n) { return std::to_string(n.value); },
                                [](const ir::ParamRef& p) { return param(p); }},
                       v.value);
   }
 
   void player(const ir::PlayerRef& p) {
-    std::visit(Overload{[&](const ir::RoleRef& r) { line("Role {}{} {}", r.name, r.bare ? " (bare)" : "", pos(p.range)); },
+    ir::visit(Overload{[&](const ir::RoleRef& r) { line("Role {}{} {}", r.name, r.bare ? " (bare)" : "", pos(p.range)); },
                         [&](const ir::FixedPlayer& f) {
                           line("Player {} {}{} {}", ir::name(f.team), f.number, f.bare ? " (bare)" : "", pos(p.range));
                         }},
@@ -81,7 +81,7 @@ class Dumper {
   }
 
   void point(const ir::Point& p) {
-    std::visit(Overload{[&](const ir::PtFixed& f) { line("Pt x={} y={} {}", decimal(f.x), decimal(f.y), pos(p.range)); },
+    ir::visit(Overload{[&](const ir::PtFixed& f) { line("Pt x={} y={} {}", decimal(f.x), decimal(f.y), pos(p.range)); },
                         [&](const ir::PtBall&) { line("PtBall {}", pos(p.range)); },
                         [&](const ir::PtPlayer& pl) {
                           line("PtPlayer {}", pos(p.range));
@@ -104,7 +104,7 @@ class Dumper {
   }
 
   void region(const ir::Region& r) {
-    std::visit(Overload{[&](const ir::Point& p) { point(p); },
+    ir::visit(Overload{[&](const ir::Point& p) { point(p); },
                         [&](const ir::RegNamed& n) { line("RegNamed {} {}", n.name, pos(r.range)); },
                         [&](const ir::Arc& a) {
                           line("Arc radius_small={} radius_large={} angle_begin={} angle_span={} {}",
@@ -139,11 +139,11 @@ class Dumper {
   void action(const ir::Action& a) {
     comments(a.comments);
     std::string at = pos(a.range);
-    std::visit(Overload{[&](const ir::ActPos& x) { line("Pos {}", at); Indent in(*this); region(x.region); },
+    ir::visit(Overload{[&](const ir::ActPos& x) { line("Pos {}", at); Indent in(*this); region(x.region); },
                         [&](const ir::ActBto& x) {
                           line("Bto{} {}", x.type ? fmt::format(" type={}", ir::name(*x.type)) : "", at);
                           Indent in(*this);
-                          std::visit(Overload{[&](const ir::Region& r) { region(r); },
+                          ir::visit(Overload{[&](const ir::Region& r) { region(r); },
                                               [&](const ir::PlayerList& l) { players("Players", l); }},
                                      x.target);
                         },
@@ -151,7 +151,7 @@ class Dumper {
                         [&](const ir::ActMarkLine& x) {
                           line("MarkLine {}", at);
                           Indent in(*this);
-                          std::visit(Overload{[&](const ir::Region& r) { region(r); },
+                          ir::visit(Overload{[&](const ir::Region& r) { region(r); },
                                               [&](const ir::PlayerList& l) { players("Players", l); }},
                                      x.target);
                         },
@@ -168,9 +168,9 @@ class Dumper {
                         [&](const ir::ActAttentionTo& x) {
                           line("AttentionTo {}", at);
                           Indent in(*this);
-                          std::visit(Overload{[&](const ir::Region& r) { region(r); },
+                          ir::visit(Overload{[&](const ir::Region& r) { region(r); },
                                               [&](const ir::Object& o) {
-                                                std::visit(Overload{[&](const ir::ObjBall&) { line("Ball"); },
+                                                ir::visit(Overload{[&](const ir::ObjBall&) { line("Ball"); },
                                                                     [&](const ir::ObjOppGoal&) { line("OppGoal"); },
                                                                     [&](const ir::ObjOwnGoal&) { line("OwnGoal"); },
                                                                     [&](const ir::PlayerRef& p) { player(p); }},
@@ -199,7 +199,7 @@ class Dumper {
       Indent in(*this);
       for (const auto& x : cs) condition(x);
     };
-    std::visit(Overload{[&](const ir::CondTrue&) { line("True {}", at); },
+    ir::visit(Overload{[&](const ir::CondTrue&) { line("True {}", at); },
                         [&](const ir::CondFalse&) { line("False {}", at); },
                         [&](const ir::CondAnd& x) { operands("And", x.operands); },
                         [&](const ir::CondOr& x) { operands("Or", x.operands); },
@@ -265,7 +265,7 @@ class Dumper {
       if (c) condition(*c);
       directives(d);
     };
-    std::visit(Overload{[&](const ir::NextStep& n) {
+    ir::visit(Overload{[&](const ir::NextStep& n) {
                           line("NextStep {} {}", n.step.value, pos(t.range));
                           body(n.condition, n.directives);
                         },

@@ -1,4 +1,4 @@
-// `std::visit(Overload{[](const A&) {...}, [](const B&) {...}}, v)`.
+// `ir::visit(Overload{[](const A&) {...}, [](const B&) {...}}, v)`.
 #pragma once
 
 namespace setplay {

@@ -45,18 +45,18 @@ class Layout {
  public:
   explicit Layout(std::size_t width) : width_(width) {}
 
-  void playbook(writer::Tree& tree) {
-    for (std::size_t i = 0; i < tree.setplays.size(); ++i) {
-      Node& sp = tree.setplays[i];
+  void playbook(const ir::Playbook& book) {
+    for (std::size_t i = 0; i < book.setplays.size(); ++i) {
+      Node sp = writer::build_setplay(book.setplays[i]);
       measure(sp);
       if (i > 0) newline(0);
       comments(sp, 0);
       node(sp, 0, 0);
       newline(0);
     }
-    if (tree.trailing_comments != nullptr && !tree.trailing_comments->empty()) {
-      if (!tree.setplays.empty()) newline(0);
-      for (const auto& c : *tree.trailing_comments) comment_line(c, 0);
+    if (!book.trailing_comments.empty()) {
+      if (!book.setplays.empty()) newline(0);
+      for (const auto& c : book.trailing_comments) comment_line(c, 0);
     }
   }
 
@@ -164,9 +164,8 @@ class Layout {
 }  // namespace
 
 std::string write_sexpr(const ir::Playbook& playbook, const SexprWriteOptions& options) {
-  writer::Tree tree = writer::build_tree(playbook);
   Layout layout(options.line_width);
-  layout.playbook(tree);
+  layout.playbook(playbook);
   return layout.take();
 }
 

@@ -18,7 +18,7 @@ std::string join(const List& items, std::string_view sep, F&& each) {
 }
 
 std::string integer(const ir::IntegerValue& v) {
-  return std::visit(Overload{[](const ir::Integer& i) { return std::to_string(i.value); },
+  return ir::visit(Overload{[](const ir::Integer& i) { return std::to_string(i.value); },
                              [](const ir::ParamRef& p) { return p.name; }},
                     v.value);
 }
@@ -34,7 +34,7 @@ std::string comparison(std::string_view subject, const ir::Comparison& c) {
 }
 
 std::string object(const ir::Object& o) {
-  return std::visit(Overload{[](const ir::ObjBall&) { return std::string("ball"); },
+  return ir::visit(Overload{[](const ir::ObjBall&) { return std::string("ball"); },
                              [](const ir::ObjOppGoal&) { return std::string("their goal"); },
                              [](const ir::ObjOwnGoal&) { return std::string("our goal"); },
                              [](const ir::PlayerRef& p) { return player(p); }},
@@ -49,13 +49,13 @@ std::string kick_suffix(const std::optional<ir::KickType>& type) {
 }  // namespace
 
 std::string decimal(const ir::DecimalValue& v) {
-  return std::visit(Overload{[](const ir::Number& n) { return ir::format_number(n.value); },
+  return ir::visit(Overload{[](const ir::Number& n) { return ir::format_number(n.value); },
                              [](const ir::ParamRef& p) { return p.name; }},
                     v.value);
 }
 
 std::string player(const ir::PlayerRef& p) {
-  return std::visit(Overload{[](const ir::RoleRef& r) { return r.name; },
+  return ir::visit(Overload{[](const ir::RoleRef& r) { return r.name; },
                              [](const ir::FixedPlayer& f) {
                                std::string team = f.team == ir::Team::our ? "" : std::string(ir::name(f.team)) + " ";
                                if (f.number == 0) return f.team == ir::Team::any ? std::string("any player") : team.empty() ? std::string("any of ours") : std::string("any opp");
@@ -69,7 +69,7 @@ std::string players(const ir::PlayerList& list) {
 }
 
 std::string point(const ir::Point& p) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::PtFixed& f) { return "(" + decimal(f.x) + "," + decimal(f.y) + ")"; },
                [](const ir::PtBall&) { return std::string("ball"); },
                [](const ir::PtPlayer& pl) { return "@" + player(pl.player); },
@@ -80,7 +80,7 @@ std::string point(const ir::Point& p) {
 }
 
 std::string region(const ir::Region& r) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::Point& p) { return point(p); }, [](const ir::RegNamed& n) { return n.name; },
                [](const ir::Arc& a) {
                  std::string out = "arc(" + point(a.center) + " r";
@@ -101,7 +101,7 @@ std::string region(const ir::Region& r) {
 }
 
 std::string condition(const ir::Condition& c) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::CondTrue&) { return std::string("true"); },
                [](const ir::CondFalse&) { return std::string("false"); },
                [](const ir::CondAnd& a) { return join(a.operands, " & ", operand); },
@@ -129,17 +129,17 @@ std::string condition(const ir::Condition& c) {
 }
 
 std::string action(const ir::Action& a) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::ActPos& p) { return "pos " + region(p.region); },
                [](const ir::ActBto& b) {
-                 return std::visit(Overload{[](const ir::Region& r) { return "kick->" + region(r); },
+                 return ir::visit(Overload{[](const ir::Region& r) { return "kick->" + region(r); },
                                             [](const ir::PlayerList& pl) { return "pass->" + players(pl); }},
                                    b.target) +
                         kick_suffix(b.type);
                },
                [](const ir::ActMark& m) { return "mark " + players(m.players); },
                [](const ir::ActMarkLine& m) {
-                 return "markl " + std::visit(Overload{[](const ir::PlayerList& pl) { return players(pl); },
+                 return "markl " + ir::visit(Overload{[](const ir::PlayerList& pl) { return players(pl); },
                                                        [](const ir::Region& r) { return region(r); }},
                                               m.target);
                },
@@ -154,7 +154,7 @@ std::string action(const ir::Action& a) {
                [](const ir::ActReceiveBall&) { return std::string("receiveBall"); },
                [](const ir::ActTackle& t) { return "tackle " + players(t.players); },
                [](const ir::ActAttentionTo& t) {
-                 return "look " + std::visit(Overload{[](const ir::Region& r) { return region(r); },
+                 return "look " + ir::visit(Overload{[](const ir::Region& r) { return region(r); },
                                                       [](const ir::Object& o) { return object(o); }},
                                              t.target);
                },

@@ -201,7 +201,7 @@ class Panel {
   }
 
   std::string shape_path(const geometry::Shape& s) const {
-    return std::visit(Overload{[&](const geometry::Polygon& p) {
+    return ir::visit(Overload{[&](const geometry::Polygon& p) {
                                  std::string d;
                                  for (std::size_t i = 0; i < p.vertices.size(); ++i) d += (i ? "L" : "M") + at(p.vertices[i]) + " ";
                                  return d + "Z";

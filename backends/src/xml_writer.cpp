@@ -48,18 +48,18 @@ std::size_t depth(const Node& n) {
 
 class XmlWriter {
  public:
-  std::string run(const writer::Tree& tree) {
+  std::string run(const ir::Playbook& book) {
     out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     std::string root = fmt::format("playbook xmlns=\"{}\" formatVersion=\"{}\"", kXmlWriterNamespace,
                                    kXmlWriterFormatVersion);
-    bool trailing = tree.trailing_comments != nullptr && !tree.trailing_comments->empty();
-    if (tree.setplays.empty() && !trailing) {
+    bool trailing = !book.trailing_comments.empty();
+    if (book.setplays.empty() && !trailing) {
       out_ += fmt::format("<{}/>\n", root);
       return std::move(out_);
     }
     out_ += fmt::format("<{}>\n", root);
-    for (const Node& sp : tree.setplays) positional(sp, kIndent);
-    if (trailing) comments(*tree.trailing_comments, kIndent);
+    for (const ir::Setplay& sp : book.setplays) positional(writer::build_setplay(sp), kIndent);
+    if (trailing) comments(book.trailing_comments, kIndent);
     out_ += "</playbook>\n";
     return std::move(out_);
   }
@@ -137,16 +137,14 @@ Location where(const ir::Playbook& book, SourceRange range) { return {book.file,
 
 bool check_xml(const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
   bool ok = true;
-  writer::Tree tree = writer::build_tree(playbook);
-  for (std::size_t i = 0; i < tree.setplays.size(); ++i) {
-    const ir::Setplay& sp = playbook.setplays[i];
+  for (const ir::Setplay& sp : playbook.setplays) {
     if (sp.comment) {
       if (auto bad = writer::first_unrepresentable(sp.comment->text)) {
         diagnostics.report(diag::xml_unrepresentable(where(playbook, sp.comment->range), *bad));
         ok = false;
       }
     }
-    std::size_t levels = 1 + depth(tree.setplays[i]);  // under `<playbook>`
+    std::size_t levels = 1 + depth(writer::build_setplay(sp));  // under `<playbook>`
     if (levels > kXmlWriterMaxDepth) {
       diagnostics.report(diag::xml_too_deep(where(playbook, sp.range), levels, kXmlWriterMaxDepth));
       ok = false;
@@ -155,6 +153,6 @@ bool check_xml(const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
   return ok;
 }
 
-std::string write_xml(const ir::Playbook& playbook) { return XmlWriter().run(writer::build_tree(playbook)); }
+std::string write_xml(const ir::Playbook& playbook) { return XmlWriter().run(playbook); }
 
 }  // namespace setplay

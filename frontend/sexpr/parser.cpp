@@ -503,9 +503,14 @@ std::optional<std::string> Parser::name_value(std::string_view what) {
 ir::Playbook Parser::playbook() {
   ir::Playbook book;
   book.file = file_;
+  book.trailing_comments = each_setplay([&](ir::Setplay&& sp) { book.setplays.push_back(std::move(sp)); });
+  return book;
+}
+
+ir::Comments Parser::each_setplay(const SetplayHandler& handle) {
   while (tok_.kind != TokenKind::eof && !stopped()) {
     if (tok_.kind == TokenKind::lparen && peek_head() == "setplay") {
-      if (auto sp = setplay()) book.setplays.push_back(std::move(*sp));
+      if (auto sp = setplay()) handle(std::move(*sp));
       continue;
     }
     if (tok_.kind == TokenKind::rparen) {
@@ -532,8 +537,7 @@ ir::Playbook Parser::playbook() {
   }
   if (!stopped()) report_unclosed_at_eof();  // forms a skip left open
   advance();  // hands the comments before EOF to the orphan list
-  book.trailing_comments = std::move(orphan_comments_);
-  return book;
+  return std::move(orphan_comments_);
 }
 
 }  // namespace setplay::sexpr

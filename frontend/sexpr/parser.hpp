@@ -26,6 +26,9 @@ class Parser {
   Parser(std::string_view text, FileId file, DiagnosticEngine& diagnostics, const ReadOptions& options);
 
   ir::Playbook playbook();
+  // Hands each setplay to `handle` as soon as it is read and keeps none;
+  // returns the comments after the last form.
+  ir::Comments each_setplay(const SetplayHandler& handle);
 
   // --- forms, one family per file ---
   std::optional<ir::Setplay> setplay();

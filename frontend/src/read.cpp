@@ -36,6 +36,22 @@ ir::Playbook read_source(const SourceManager& sources, FileId file, DiagnosticEn
   return read_sexpr(sources, file, diagnostics, options);
 }
 
+ir::Comments read_source_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                              const SetplayHandler& handle, const ReadOptions& options) {
+  InputFormat format = options.format.value_or(detect_format(sources.file(file).text()));
+  if (format == InputFormat::sexpr) {
+    sexpr::Parser parser(sources.file(file).text(), file, diagnostics, options);
+    return parser.each_setplay(handle);
+  }
+  ir::Playbook book = format == InputFormat::xml ? read_xml(sources, file, diagnostics, options)
+                                                 : read_binary(sources, file, diagnostics);
+  for (ir::Setplay& sp : book.setplays) {
+    handle(std::move(sp));
+    sp = ir::Setplay{};  // frees what the handler left behind
+  }
+  return std::move(book.trailing_comments);
+}
+
 namespace {
 // Reads a whole stream; false (with errno set) on a read error.
 bool slurp(std::FILE* in, std::string& out) {
@@ -69,6 +85,12 @@ std::optional<FileId> load_file(const std::string& path, SourceManager& sources,
         static_cast<std::uintmax_t>(info.st_size) > kMaxFileSize) {
       diagnostics.report(diag::file_too_large(Location{}, path, kMaxFileSize));
       return std::nullopt;
+    }
+    // Reading a regular file into a string of its size saves the copies of
+    // growing it 64 KiB at a time; slurp still reads whatever follows.
+    if (S_ISREG(info.st_mode) && info.st_size > 0) {
+      text.resize(static_cast<std::size_t>(info.st_size));
+      text.resize(std::fread(text.data(), 1, text.size(), in.get()));
     }
     if (!slurp(in.get(), text)) {
       // EISDIR arrives here: fopen succeeds on a directory, fread fails.

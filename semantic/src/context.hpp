@@ -8,11 +8,11 @@
 namespace setplay::sema {
 
 struct Context {
-  const ir::Playbook& playbook;
+  FileId file;
   const CheckOptions& options;
   std::vector<Diagnostic>& out;
 
-  Location at(SourceRange range) const { return {playbook.file, range, Precision::column}; }
+  Location at(SourceRange range) const { return {file, range, Precision::column}; }
   void report(Diagnostic d) const { out.push_back(std::move(d)); }
 };
 
@@ -26,8 +26,8 @@ void check_conditions(const Context& cx, const ir::Setplay& sp);    // condition
 void check_league(const Context& cx, const ir::Setplay& sp);        // field and message budget
 void check_compat(const Context& cx, const ir::Setplay& sp);        // what the original library rejects
 
-// Drops diagnostics suppressed by `; setplaytool: disable=CODE` comments and
-// reports unused suppressions.
-void apply_suppressions(const ir::Playbook& playbook, std::vector<Diagnostic>& diagnostics);
+// Drops diagnostics of `sp` suppressed by `; setplaytool: disable=CODE`
+// comments in it and reports unused suppressions.
+void apply_suppressions(FileId file, const ir::Setplay& sp, std::vector<Diagnostic>& diagnostics);
 
 }  // namespace setplay::sema

@@ -15,7 +15,7 @@ namespace {
 
 // Why `c` never holds, or nothing if it may.
 std::optional<std::string> never(const ir::Condition& c) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::CondFalse&) -> std::optional<std::string> { return "`(false)` is never true"; },
                [](const ir::CondNot& x) -> std::optional<std::string> {
                  if (std::holds_alternative<ir::CondTrue>(x.operand->value)) return "`(not (true))` is never true";
@@ -56,7 +56,7 @@ void check_conditions(const Context& cx, const ir::Setplay& sp) {
   for (const ir::Step& step : sp.steps) {
     check(cx, step.condition);
     for (const ir::Transition& t : step.transitions) {
-      std::visit([&](const auto& x) { check(cx, x.condition); }, t.value);
+      ir::visit([&](const auto& x) { check(cx, x.condition); }, t.value);
     }
   }
 }

@@ -18,7 +18,7 @@ namespace setplay::sema {
 namespace {
 
 const std::optional<ir::Condition>& condition_of(const ir::Transition& t) {
-  return std::visit([](const auto& x) -> const std::optional<ir::Condition>& { return x.condition; }, t.value);
+  return ir::visit([](const auto& x) -> const std::optional<ir::Condition>& { return x.condition; }, t.value);
 }
 
 bool unconditional(const ir::Transition& t) {
@@ -27,7 +27,7 @@ bool unconditional(const ir::Transition& t) {
 }
 
 std::string_view kind_name(const ir::Transition& t) {
-  return std::visit(Overload{[](const ir::NextStep&) { return "nextStep"; }, [](const ir::Finish&) { return "finish"; },
+  return ir::visit(Overload{[](const ir::NextStep&) { return "nextStep"; }, [](const ir::Finish&) { return "finish"; },
                              [](const ir::Abort&) { return "abort"; }},
                     t.value);
 }

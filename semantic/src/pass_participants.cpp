@@ -80,7 +80,7 @@ void check_participants(const Context& cx, const ir::Setplay& sp) {
         std::size_t at = index.find(n->step.value);
         target = at == StepIndex::npos ? nullptr : &sp.steps[at];
       }
-      const auto& directives = std::visit([](const auto& x) -> const auto& { return x.directives; }, t.value);
+      const auto& directives = ir::visit([](const auto& x) -> const auto& { return x.directives; }, t.value);
       if (!directives) continue;
       for (const ir::Directive& d : directives->items) {
         for (const ir::PlayerRef& who : d.players.items) {

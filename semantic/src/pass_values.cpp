@@ -32,7 +32,7 @@ class ValueChecker : public Walker {
         d.fix(cx_.at(named->name_range), std::string(*near));
       }
       cx_.report(std::move(d));
-    } else if (const auto* arc = std::get_if<ir::Arc>(&r.value)) {
+    } else if (const auto* arc = ir::get_if<ir::Arc>(&r.value)) {
       check_arc(*arc);
     }
   }
@@ -65,7 +65,7 @@ class ValueChecker : public Walker {
   }
 
   void on_condition(const ir::Condition& c) override {
-    const auto* ppos = std::get_if<ir::CondPlayerPos>(&c.value);
+    const auto* ppos = ir::get_if<ir::CondPlayerPos>(&c.value);
     if (ppos == nullptr || !ppos->min || !ppos->max) return;
     const auto* lo = std::get_if<ir::Integer>(&ppos->min->value);
     const auto* hi = std::get_if<ir::Integer>(&ppos->max->value);

@@ -9,7 +9,7 @@ using sema::literal;
 using sema::Overload;
 
 std::optional<geometry::Vec2> static_point(const ir::Point& point) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::PtFixed& f) -> std::optional<geometry::Vec2> {
                  auto x = literal(f.x), y = literal(f.y);
                  if (!x || !y) return std::nullopt;
@@ -31,7 +31,7 @@ std::optional<geometry::Vec2> static_point(const ir::Point& point) {
 }
 
 std::optional<geometry::Shape> static_shape(const ir::Region& region, const geometry::LeagueProfile& league) {
-  return std::visit(
+  return ir::visit(
       Overload{[](const ir::Point& p) -> std::optional<geometry::Shape> {
                  auto v = static_point(p);
                  if (!v) return std::nullopt;

@@ -39,7 +39,7 @@ void parse(const ir::Comments& comments, SourceRange scope, std::vector<Suppress
 
 void collect(const ir::Condition& c, std::vector<Suppression>& out) {
   parse(c.comments, c.range, out);
-  std::visit(Overload{[&](const ir::CondAnd& x) {
+  ir::visit(Overload{[&](const ir::CondAnd& x) {
                         for (const auto& o : x.operands) collect(o, out);
                       },
                       [&](const ir::CondOr& x) {
@@ -66,7 +66,7 @@ void collect(const ir::Setplay& sp, std::vector<Suppression>& out) {
     if (step.condition) collect(*step.condition, out);
     for (const auto& t : step.transitions) {
       parse(t.comments, t.range, out);
-      std::visit([&](const auto& x) {
+      ir::visit([&](const auto& x) {
         if (x.condition) collect(*x.condition, out);
         if (!x.directives) return;
         for (const auto& d : x.directives->items) {
@@ -90,14 +90,14 @@ bool known(std::string_view code) {
 
 }  // namespace
 
-void apply_suppressions(const ir::Playbook& playbook, std::vector<Diagnostic>& diagnostics) {
+void apply_suppressions(FileId file, const ir::Setplay& sp, std::vector<Diagnostic>& diagnostics) {
   std::vector<Suppression> suppressions;
-  for (const auto& sp : playbook.setplays) collect(sp, suppressions);
+  collect(sp, suppressions);
   if (suppressions.empty()) return;
 
   std::erase_if(diagnostics, [&](const Diagnostic& d) {
     // Like `--disable`, a suppression cannot hide an error of the input.
-    if (d.severity != Severity::warning || d.location.file != playbook.file) return false;
+    if (d.severity != Severity::warning || d.location.file != file) return false;
     bool silenced = false;
     for (Suppression& s : suppressions) {
       if (names(s, d.kind) && d.location.range.begin >= s.scope.begin && d.location.range.begin < s.scope.end) {
@@ -108,7 +108,7 @@ void apply_suppressions(const ir::Playbook& playbook, std::vector<Diagnostic>& d
     return silenced;
   });
   for (const Suppression& s : suppressions) {
-    Location at{playbook.file, {s.scope.begin, s.scope.begin + 1}, Precision::column};
+    Location at{file, {s.scope.begin, s.scope.begin + 1}, Precision::column};
     if (!known(s.code)) {
       diagnostics.push_back(diag::unknown_suppression_code(at, s.code));
     } else if (!s.used) {

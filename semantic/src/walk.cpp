@@ -9,16 +9,16 @@ void Walker::players(const ir::PlayerList& list, PlayerUse use) {
 }
 
 void Walker::decimal(const ir::DecimalValue& value) {
-  if (const auto* ref = std::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ParamSlot::decimal);
+  if (const auto* ref = ir::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ParamSlot::decimal);
 }
 
 void Walker::integer(const ir::IntegerValue& value) {
-  if (const auto* ref = std::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ParamSlot::integer);
+  if (const auto* ref = ir::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ParamSlot::integer);
 }
 
 void Walker::point(const ir::Point& p) {
   on_point(p);
-  std::visit(Overload{[&](const ir::PtFixed& f) {
+  ir::visit(Overload{[&](const ir::PtFixed& f) {
                         decimal(f.x);
                         decimal(f.y);
                       },
@@ -39,7 +39,7 @@ void Walker::point(const ir::Point& p) {
 
 void Walker::region(const ir::Region& r) {
   on_region(r);
-  std::visit(Overload{[&](const ir::Point& p) { point(p); }, [](const ir::RegNamed&) {},
+  ir::visit(Overload{[&](const ir::Point& p) { point(p); }, [](const ir::RegNamed&) {},
                       [&](const ir::Arc& a) {
                         point(a.center);
                         if (a.radius_small) decimal(*a.radius_small);
@@ -60,7 +60,7 @@ void Walker::region(const ir::Region& r) {
 void Walker::condition(const ir::Condition& c) {
   on_condition(c);
   auto who = [&](const ir::PlayerList& l) { players(l, PlayerUse::condition); };
-  std::visit(Overload{[](const ir::CondTrue&) {}, [](const ir::CondFalse&) {},
+  ir::visit(Overload{[](const ir::CondTrue&) {}, [](const ir::CondFalse&) {},
                       [&](const ir::CondAnd& x) {
                         for (const auto& o : x.operands) condition(o);
                       },
@@ -100,7 +100,7 @@ void Walker::action(const ir::Action& a) {
       arg(std::get<ir::PlayerList>(t));
     }
   };
-  std::visit(Overload{[&](const ir::ActPos& x) { region(x.region); }, [&](const ir::ActBto& x) { target(x.target); },
+  ir::visit(Overload{[&](const ir::ActPos& x) { region(x.region); }, [&](const ir::ActBto& x) { target(x.target); },
                       [&](const ir::ActMark& x) { arg(x.players); },
                       [&](const ir::ActMarkLine& x) {
                         if (const auto* l = std::get_if<ir::PlayerList>(&x.target)) {
@@ -139,7 +139,7 @@ void Walker::directives(const std::optional<ir::DirectiveList>& list) {
 
 void Walker::transition(const ir::Transition& t) {
   transition_ = &t;
-  std::visit([&](const auto& x) {
+  ir::visit([&](const auto& x) {
     if (x.condition) condition(*x.condition);
     directives(x.directives);
   }, t.value);

@@ -58,11 +58,11 @@ class Coverage {
   }
   void decimal(const ir::DecimalValue& d) {
     alt("DecimalValue", d.value);
-    if (const auto* p = std::get_if<ir::ParamRef>(&d.value)) param(*p);
+    if (const auto* p = ir::get_if<ir::ParamRef>(&d.value)) param(*p);
   }
   void integer_value(const ir::IntegerValue& v) {
     alt("IntegerValue", v.value);
-    if (const auto* p = std::get_if<ir::ParamRef>(&v.value)) param(*p);
+    if (const auto* p = ir::get_if<ir::ParamRef>(&v.value)) param(*p);
   }
   void player(const ir::PlayerRef& p) {
     alt("PlayerRef", p.value);
@@ -73,7 +73,7 @@ class Coverage {
   }
   void point(const ir::Point& p) {
     alt("Point", p.value);
-    std::visit(Overload{[&](const ir::PtFixed& f) { decimal(f.x); decimal(f.y); },
+    ir::visit(Overload{[&](const ir::PtFixed& f) { decimal(f.x); decimal(f.y); },
                         [&](const ir::PtBall&) {},
                         [&](const ir::PtPlayer& pl) { player(pl.player); },
                         [&](const ir::PtRel& r) { decimal(r.x); decimal(r.y); point(*r.base); },
@@ -83,7 +83,7 @@ class Coverage {
   }
   void region(const ir::Region& r) {
     alt("Region", r.value);
-    std::visit(Overload{[&](const ir::Point& p) { point(p); },
+    ir::visit(Overload{[&](const ir::Point& p) { point(p); },
                         [&](const ir::RegNamed&) {},
                         [&](const ir::Arc& a) {
                           point(a.center);
@@ -107,7 +107,7 @@ class Coverage {
   void action(const ir::Action& a) {
     alt("Action", a.value);
     comments("Action", a.comments);
-    std::visit(Overload{[&](const ir::ActBto& x) {
+    ir::visit(Overload{[&](const ir::ActBto& x) {
                           alt("ActBto.target", x.target);
                           has("ActBto.type", x.type);
                           if (x.type) value("KickType", *x.type);
@@ -140,7 +140,7 @@ class Coverage {
   void condition(const ir::Condition& c) {
     alt("Condition", c.value);
     comments("Condition", c.comments);
-    std::visit(Overload{[&](const ir::CondAnd& x) {
+    ir::visit(Overload{[&](const ir::CondAnd& x) {
                           for (const auto& o : x.operands) condition(o);
                         },
                         [&](const ir::CondOr& x) {
@@ -197,7 +197,7 @@ class Coverage {
     for (const auto& t : s.transitions) {
       alt("Transition", t.value);
       comments("Transition", t.comments);
-      std::visit(Overload{[&](const ir::NextStep& x) { body("NextStep", x.condition, x.directives); },
+      ir::visit(Overload{[&](const ir::NextStep& x) { body("NextStep", x.condition, x.directives); },
                           [&](const ir::Finish& x) { body("Finish", x.condition, x.directives); },
                           [&](const ir::Abort& x) { body("Abort", x.condition, x.directives); }},
                  t.value);

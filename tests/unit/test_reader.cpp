@@ -107,12 +107,12 @@ TEST_CASE("points, regions and parameters", "[reader]") {
   REQUIRE(parts.size() == 3);
   const auto& sum = std::get<ir::PtSum>(std::get<ir::Point>(parts[0].at->value).value);
   const auto& fixed = std::get<ir::PtFixed>(sum.lhs->value);
-  CHECK(std::get<ir::ParamRef>(fixed.x.value).name == "d");
+  CHECK(std::get<ir::Box<ir::ParamRef>>(fixed.x.value)->name == "d");
   CHECK(std::get<ir::Number>(fixed.y.value).value == -3.5);
   CHECK(std::holds_alternative<ir::PtBall>(std::get<ir::PtRel>(sum.rhs->value).base->value));
   CHECK(std::get<ir::FixedPlayer>(parts[1].player.value).bare);
   CHECK(std::get<ir::ParamRef>(parts[1].at->value).name == "r");
-  const auto& arc = std::get<ir::Arc>(parts[2].at->value);
+  const auto& arc = *std::get<ir::Box<ir::Arc>>(parts[2].at->value);
   CHECK(std::get<ir::Number>(arc.radius_large.value).value == -1);
   CHECK(std::get<ir::FixedPlayer>(parts[2].player.value).number == 6);
 }

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,6 +49,18 @@ ir::Playbook read_xml(const SourceManager& sources, FileId file, DiagnosticEngin
 // detect_format finds. read_file and read_buffer go through here.
 ir::Playbook read_source(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
                          const ReadOptions& options = {});
+
+// Receives one setplay at a time; it may keep it by moving from it.
+using SetplayHandler = std::function<void(ir::Setplay&&)>;
+
+// Reads like read_source, but hands each setplay to `handle` as soon as it is
+// read instead of collecting a playbook, so that checking a large file needs
+// the memory of one setplay, not of all. The s-expression reader streams; the
+// XML and binary readers read the whole document first and then hand the
+// setplays over one by one, freeing each. Returns the comments after the
+// last form.
+ir::Comments read_source_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                              const SetplayHandler& handle, const ReadOptions& options = {});
 
 // Loads `path` ("-" is standard input) into `sources`. On failure reports
 // SP0901 and returns nothing.

@@ -18,6 +18,7 @@
 #include "setplay/diagnostics/source.hpp"
 #include "setplay/ir/box.hpp"
 #include "setplay/ir/play_mode.hpp"
+#include "setplay/ir/visit.hpp"
 
 namespace setplay::ir {
 
@@ -49,15 +50,16 @@ struct ParamRef {
   SourceRange range;
 };
 
-// A decimal or a decimal parameter.
+// A decimal or a decimal parameter. Numbers are far more common, so the
+// parameter is boxed: a DecimalValue is 32 bytes instead of 64.
 struct DecimalValue {
-  std::variant<Number, ParamRef> value;
+  std::variant<Number, Box<ParamRef>> value;
   SourceRange range;
 };
 
 // An integer or an integer parameter (`ppos :min/:max`).
 struct IntegerValue {
-  std::variant<Integer, ParamRef> value;
+  std::variant<Integer, Box<ParamRef>> value;
   SourceRange range;
 };
 
@@ -137,8 +139,10 @@ struct Rec {  // (rec :points (list P P))
 };
 
 // A point is a region. A bare name or `(regVar :name N)` is a ParamRef here.
+// The shapes made of several points are boxed, so that a Region is the size
+// of a Point (visit them with ir::visit / ir::get_if, see visit.hpp).
 struct Region {
-  std::variant<Point, RegNamed, Arc, Triang, Rec, ParamRef> value;
+  std::variant<Point, RegNamed, Box<Arc>, Box<Triang>, Box<Rec>, ParamRef> value;
   SourceRange range;
 };
 
@@ -233,9 +237,10 @@ struct CondOurGoals : Comparison {};
 struct CondOppGoals : Comparison {};
 struct CondGoalDiff : Comparison {};
 
+// `ppos` and `canPassReg`, the two largest, are boxed.
 struct Condition {
   std::variant<CondTrue, CondFalse, CondAnd, CondOr, CondNot, CondPlayMode, CondBallPos,
-               CondPlayerPos, CondBallOwner, CondCanShoot, CondCanPassPlayer, CondCanPassRegion,
+               Box<CondPlayerPos>, CondBallOwner, CondCanShoot, CondCanPassPlayer, Box<CondCanPassRegion>,
                CondNearOffsideLine, CondTime, CondOurGoals, CondOppGoals, CondGoalDiff>
       value;
   SourceRange range;

@@ -28,6 +28,11 @@ struct CheckOptions {
 // (`; setplaytool: disable=CODE` before a form) and reports to `diagnostics`.
 void check(const ir::Playbook& playbook, DiagnosticEngine& diagnostics, const CheckOptions& options = {});
 
+// The same for one setplay of `file`, appending to `found`: what a streaming
+// reader's handler calls (read_source_each), so that no playbook is kept.
+void check_setplay(const ir::Setplay& sp, FileId file, std::vector<Diagnostic>& found,
+                   const CheckOptions& options = {});
+
 // What the playbook-wide checks need to know of one setplay.
 struct SetplaySummary {
   std::string name;
@@ -35,6 +40,7 @@ struct SetplaySummary {
   Location name_at;
   Location id_at;
 };
+SetplaySummary summarize(const ir::Setplay& sp, FileId file);
 std::vector<SetplaySummary> summarize(const ir::Playbook& playbook);
 
 // Two setplays with the same name or id across every file of a run.
