@@ -1,6 +1,7 @@
 # Benchmarks: the generator and setplay-gen need nothing external; the
-# comparison against tinyxml2 and the Google Benchmark suite are skipped (not
-# failed) where those libraries are missing, so a plain configure always works.
+# comparison against tinyxml2 and pugixml and the Google Benchmark suite are
+# skipped (not failed) where those libraries are missing, so a plain configure
+# always works. run_bench.sh (docs/performance.md) runs all of it.
 add_library(setplay_bench_generator STATIC generator.cpp form_tree.cpp)
 target_include_directories(setplay_bench_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 setplay_warnings(setplay_bench_generator)
@@ -9,8 +10,30 @@ add_executable(setplay-gen gen_playbook.cpp)
 target_link_libraries(setplay-gen PRIVATE setplay_bench_generator)
 setplay_warnings(setplay-gen)
 
+# run_bench.py times every command through this launcher (wall time, peak RSS).
+add_executable(setplay-measure measure.cpp)
+setplay_warnings(setplay-measure)
+
 find_package(tinyxml2 QUIET)
 find_package(benchmark QUIET)
+
+# pugixml is a peer only: nothing outside bench/ may depend on it. Its CMake
+# package first, pkg-config second; missing, the pugixml rows read "n/a".
+find_package(pugixml CONFIG QUIET)
+if(TARGET pugixml::pugixml)
+  set(setplay_bench_pugixml pugixml::pugixml)
+else()
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(setplay_pugixml QUIET IMPORTED_TARGET pugixml)
+    if(setplay_pugixml_FOUND)
+      set(setplay_bench_pugixml PkgConfig::setplay_pugixml)
+    endif()
+  endif()
+endif()
+if(NOT setplay_bench_pugixml)
+  message(STATUS "pugixml not found: the benchmarks skip the pugixml peer (install libpugixml-dev)")
+endif()
 
 if(NOT tinyxml2_FOUND)
   message(STATUS "tinyxml2 not found: skipping setplay-rss and setplay-bench")
@@ -22,6 +45,15 @@ add_executable(setplay-rss rss_read.cpp)
 target_link_libraries(setplay-rss PRIVATE setplay::frontend setplay::diagnostics tinyxml2::tinyxml2)
 setplay_warnings(setplay-rss)
 
+# The peers as processes, timed by run_bench.py like setplaytool itself.
+add_executable(setplay-peer peer_read.cpp)
+target_link_libraries(setplay-peer PRIVATE tinyxml2::tinyxml2)
+if(setplay_bench_pugixml)
+  target_link_libraries(setplay-peer PRIVATE ${setplay_bench_pugixml})
+  target_compile_definitions(setplay-peer PRIVATE SETPLAY_HAVE_PUGIXML)
+endif()
+setplay_warnings(setplay-peer)
+
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: skipping setplay-bench")
   return()
@@ -31,6 +63,10 @@ add_executable(setplay-bench bench_read.cpp)
 target_link_libraries(setplay-bench PRIVATE setplay_bench_generator setplay::frontend setplay::semantic
                       setplay::diagnostics setplay::ir tinyxml2::tinyxml2 benchmark::benchmark fmt::fmt)
 target_compile_definitions(setplay-bench PRIVATE SETPLAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+if(setplay_bench_pugixml)
+  target_link_libraries(setplay-bench PRIVATE ${setplay_bench_pugixml})
+  target_compile_definitions(setplay-bench PRIVATE SETPLAY_HAVE_PUGIXML)
+endif()
 setplay_warnings(setplay-bench)
 
 # Linearity of the semantic checks in steps plus transitions.

@@ -1,6 +1,8 @@
 // Reading throughput: setplay::read_buffer on generated playbooks of 1, 10 and
-// 100 MiB next to tinyxml2 parsing the XML variant of the same playbook, plus
-// the hand-written examples. Inputs are generated (untimed) and verified once.
+// 100 MiB next to tinyxml2 and (when built with it) pugixml parsing the XML
+// variant of the same playbook into a DOM, plus the hand-written examples.
+// Inputs are generated (untimed) and verified once. All in memory: the
+// process-level view, with I/O and start-up, is run_bench.py's.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +16,9 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <tinyxml2.h>
+#ifdef SETPLAY_HAVE_PUGIXML
+#include <pugixml.hpp>
+#endif
 
 #include "generator.hpp"
 #include "setplay/diagnostics/engine.hpp"
@@ -36,15 +41,21 @@ struct Input {
   std::string error;  // empty when the input verified
 };
 
-// Empty if `text` reads and checks without a single diagnostic, else the first one.
+// Empty if `text` reads and checks without an error, else the first error.
+// Warnings are allowed: the generator predates the SP11xx warning rules, and a
+// warning does not change what the reader has to do.
 std::string verify_sexpr(const std::string& text, std::size_t expected_setplays) {
   setplay::SourceManager sources;
   setplay::DiagnosticEngine diagnostics;
   auto playbook = setplay::read_buffer(text, "generated.setplay", sources, diagnostics);
-  if (diagnostics.diagnostics().empty()) setplay::check(playbook, diagnostics);
-  if (!diagnostics.diagnostics().empty()) {
-    return "input has " + std::to_string(diagnostics.diagnostics().size()) +
-           " diagnostics, first: " + setplay::render(diagnostics.diagnostics().front(), sources);
+  if (!diagnostics.has_errors()) setplay::check(playbook, diagnostics);
+  if (diagnostics.has_errors()) {
+    for (const auto& d : diagnostics.diagnostics()) {
+      if (d.severity == setplay::Severity::error) {
+        return "input has " + std::to_string(diagnostics.error_count()) + " errors, first: " +
+               setplay::render(d, sources);
+      }
+    }
   }
   if (expected_setplays != 0 && playbook.setplays.size() != expected_setplays) {
     return "read " + std::to_string(playbook.setplays.size()) + " setplays, expected " +
@@ -147,6 +158,26 @@ void parse_tinyxml2(benchmark::State& state, const Input& in) {
   state.counters["input_bytes"] = static_cast<double>(in.xml.size());
 }
 
+#ifdef SETPLAY_HAVE_PUGIXML
+// The default options, from a buffer the library copies (load_buffer, not
+// load_buffer_inplace), so that each iteration parses the same untouched text.
+void parse_pugixml(benchmark::State& state, const Input& in) {
+  if (!in.error.empty()) {
+    state.SkipWithError(in.error.c_str());
+    return;
+  }
+  for (auto _ : state) {
+    pugi::xml_document doc;
+    pugi::xml_parse_result result = doc.load_buffer(in.xml.data(), in.xml.size());
+    benchmark::DoNotOptimize(result.status);
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(in.xml.size()));
+  state.counters["input_bytes"] = static_cast<double>(in.xml.size());
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -159,7 +190,12 @@ int main(int argc, char** argv) {
                                               [mib](benchmark::State& s) { read_setplay(s, generated(mib)); });
     auto* theirs = benchmark::RegisterBenchmark(("read/tinyxml2" + size).c_str(),
                                                 [mib](benchmark::State& s) { parse_tinyxml2(s, generated(mib)); });
-    for (auto* b : {ours, theirs}) {
+    std::vector<benchmark::internal::Benchmark*> all{ours, theirs};
+#ifdef SETPLAY_HAVE_PUGIXML
+    all.push_back(benchmark::RegisterBenchmark(("read/pugixml" + size).c_str(),
+                                               [mib](benchmark::State& s) { parse_pugixml(s, generated(mib)); }));
+#endif
+    for (auto* b : all) {
       b->Unit(benchmark::kMillisecond);
       // A 100 MiB read takes about a second: a fixed, small count keeps the run short.
       if (mib == 100) b->Iterations(3);

@@ -7,6 +7,7 @@ packages=(
   g++ cmake make pkg-config python3
   libboost-dev libboost-program-options-dev libtinyxml2-dev libfmt-dev catch2
   libbenchmark-dev graphviz libxml2-utils
+  libpugixml-dev  # bench/ only: a peer in the benchmarks (docs/performance.md)
   zstd  # scripts/size_table.py
   chromium
 )
