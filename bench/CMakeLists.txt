@@ -54,6 +54,17 @@ if(setplay_bench_pugixml)
 endif()
 setplay_warnings(setplay-peer)
 
+# A smoke test of the whole suite: --quick runs every row once on 1 MiB and
+# must print the report. It checks that the script works, never a timing.
+if(SETPLAY_BUILD_TESTS)
+  find_package(Python3 QUIET COMPONENTS Interpreter)
+endif()
+if(SETPLAY_BUILD_TESTS AND Python3_Interpreter_FOUND)
+  add_test(NAME bench/quick
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.py ${CMAKE_BINARY_DIR})
+  set_tests_properties(bench/quick PROPERTIES LABELS bench TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: skipping setplay-bench")
   return()
