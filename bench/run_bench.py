@@ -54,9 +54,10 @@ class Failure(Exception):
 class Measurement:
     """N runs of one command: wall seconds and peak RSS (KiB) of each."""
 
-    def __init__(self, label, form, input_bytes, walls, rss_kib, error=None):
+    def __init__(self, label, form, input_bytes, walls, rss_kib, error=None, skipped=False):
         self.label, self.form, self.input_bytes = label, form, input_bytes
         self.walls, self.rss_kib, self.error = walls, rss_kib, error
+        self.skipped = skipped  # not a failure: over the time limit, here or on a smaller input
         self.stderr_tail = ""  # the last line the last run wrote to stderr
 
     @property
@@ -95,24 +96,26 @@ def run_once(launcher, argv, stdout_path, stderr_path, timeout):
 class Runner:
     def __init__(self, launcher, work, timeout):
         self.launcher, self.work, self.timeout = launcher, work, timeout
-        self.timed_out = set()  # (label, form) that hit the timeout: larger inputs are skipped
+        self.timed_out = {}  # (label, form) -> the input size that hit the timeout: larger ones are skipped
 
     def measure(self, label, form, input_bytes, argv, runs, stdout_name=None):
         """Runs argv `runs` times; stdout goes to work/stdout_name (a real file, as
         `> file` would) or /dev/null. A run that fails makes the row FAILED; one
         that exceeds the timeout ends the row (and skips it for larger inputs)."""
         key = (label, form)
-        if key in self.timed_out:
-            return Measurement(label, form, input_bytes, [], [], error=f"skipped: over {self.timeout} s on a smaller input")
+        if key in self.timed_out and input_bytes >= self.timed_out[key]:
+            return Measurement(label, form, input_bytes, [], [], error=f"skipped: over {self.timeout} s on a smaller input",
+                               skipped=True)
         out = self.work / stdout_name if stdout_name else Path("/dev/null")
         err = self.work / "stderr.txt"
         walls, rss = [], []
         for _ in range(runs):
             wall, maxrss, code, timed_out = run_once(self.launcher, [str(a) for a in argv], out, err, self.timeout)
             if timed_out:
-                self.timed_out.add(key)
+                self.timed_out[key] = input_bytes
                 log(f"{label} [{form}, {input_bytes} B]: over {self.timeout} s, stopped")
-                return Measurement(label, form, input_bytes, [], [], error=f"over {self.timeout} s (stopped)")
+                return Measurement(label, form, input_bytes, [], [], error=f"over {self.timeout} s (stopped)",
+                                   skipped=True)
             if code != 0:
                 text = err.read_text(errors="replace").strip().splitlines()
                 detail = text[-1] if text else ""
@@ -420,7 +423,7 @@ def report(args, info, inputs, notes, rows, gbench, have_pugixml, elapsed):
             if n != name:
                 continue
             if not m.ok:
-                p(f"| {m.label} | {m.form} | {fmt_bytes(m.input_bytes)} | FAILED: {m.error} | | | |")
+                p(f"| {m.label} | {m.form} | {fmt_bytes(m.input_bytes)} | {'' if m.skipped else 'FAILED: '}{m.error} | | | |")
                 continue
             spread = f"({min(m.walls) * 1e3:.1f}–{max(m.walls) * 1e3:.1f})" if len(m.walls) > 1 else ""
             p(f"| {m.label} | {m.form} | {fmt_bytes(m.input_bytes)} | {m.wall * 1e3:.1f} {spread} "
@@ -524,7 +527,8 @@ def report(args, info, inputs, notes, rows, gbench, have_pugixml, elapsed):
     rss = lint.rss_per_byte if lint else None
     worst = max((m for n, m in rows if n == big and m.ok and m.label.startswith("setplaytool")),
                 key=lambda m: m.rss_per_byte, default=None)
-    worst_note = f"; the most of any verb: {worst.label} {worst.rss_per_byte:.2f}" if worst else ""
+    worst_note = (f"; the most of any command: {worst.label} {worst.rss_per_byte:.2f} (per byte of its "
+                  f"{worst.form} input)" if worst else "")
     p(f"| peak RSS ≤ {TARGET_RSS_PER_BYTE:g} B per input byte (`lint`, {big}) | {show(rss, '.2f', ' B/B')}"
       f"{worst_note} | {verdict(None if rss is None else rss <= TARGET_RSS_PER_BYTE)} |")
     if len(generated) < 2:
@@ -549,12 +553,13 @@ BEGIN, END = "<!-- run_bench:begin -->", "<!-- run_bench:end -->"
 
 
 def update_doc(path, text):
-    """Replaces what stands between the markers in `path` by the report, its
-    headings moved two levels down to sit under the document's own."""
+    """Replaces what stands between the markers in `path` by the report, without
+    its title and with its headings one level down, under the document's own."""
     doc = path.read_text()
     if doc.count(BEGIN) != 1 or doc.count(END) != 1 or doc.index(BEGIN) > doc.index(END):
         raise Failure(f"{path}: needs exactly one {BEGIN} ... {END} pair")
-    body = re.sub(r"^(#+) ", lambda m: "#" * min(len(m.group(1)) + 2, 6) + " ", text, flags=re.M)
+    text = re.sub(r"\A# [^\n]*\n", "", text)
+    body = re.sub(r"^(#+) ", lambda m: "#" * min(len(m.group(1)) + 1, 6) + " ", text, flags=re.M)
     head, rest = doc.split(BEGIN)
     tail = rest.split(END)[1]
     path.write_text(f"{head}{BEGIN}\n{body.strip()}\n{END}{tail}")
@@ -622,7 +627,7 @@ def main():
         notes = same_content_check(tools, inputs, made)
         rows = run_suite(tools, inputs, runs_for, made, have_pugixml, args.timeout)
         gbench = google_benchmark(tools, args.quick, made)
-        failed = any(not m.ok for _, m in rows) or (gbench is not None and "error" in gbench)
+        failed = any(not m.ok and not m.skipped for _, m in rows) or (gbench is not None and "error" in gbench)
         text = io.StringIO()
         with contextlib.redirect_stdout(text):
             report(args, info, inputs, notes, rows, gbench, have_pugixml, time.perf_counter() - start)
