@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "../sexpr/parser.hpp"
+#include "../xml/reader.hpp"
 
 namespace setplay {
 
@@ -43,8 +44,8 @@ ir::Comments read_source_each(const SourceManager& sources, FileId file, Diagnos
     sexpr::Parser parser(sources.file(file).text(), file, diagnostics, options);
     return parser.each_setplay(handle);
   }
-  ir::Playbook book = format == InputFormat::xml ? read_xml(sources, file, diagnostics, options)
-                                                 : read_binary(sources, file, diagnostics);
+  if (format == InputFormat::xml) return xml::read_xml_each(sources, file, diagnostics, handle, options);
+  ir::Playbook book = read_binary(sources, file, diagnostics);
   for (ir::Setplay& sp : book.setplays) {
     handle(std::move(sp));
     sp = ir::Setplay{};  // frees what the handler left behind

@@ -74,6 +74,11 @@ bool Reader::root(const XMLElement* e) {
 ir::Playbook Reader::playbook(const tinyxml2::XMLDocument& doc) {
   ir::Playbook book;
   book.file = file_;
+  book.trailing_comments = each_setplay(doc, [&](ir::Setplay&& sp) { book.setplays.push_back(std::move(sp)); });
+  return book;
+}
+
+ir::Comments Reader::each_setplay(const tinyxml2::XMLDocument& doc, const SetplayHandler& handle) {
   for (const XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
     if (const auto* c = n->ToComment()) {
       collect(c);  // before the root: the first setplay's; after it: trailing
@@ -84,7 +89,7 @@ ir::Playbook Reader::playbook(const tinyxml2::XMLDocument& doc) {
     Children children(*this, e);
     for (const XMLElement* child = children.next(); child != nullptr && !stopped(); child = children.next()) {
       if (std::string_view(child->Name()) == "setplay") {
-        if (auto sp = setplay(child)) book.setplays.push_back(std::move(*sp));
+        if (auto sp = setplay(child)) handle(std::move(*sp));
       } else {
         flush_comments();
         report(diag::expected_setplay(loc(child), found(child)));
@@ -92,8 +97,7 @@ ir::Playbook Reader::playbook(const tinyxml2::XMLDocument& doc) {
     }
   }
   flush_comments();
-  book.trailing_comments = std::move(trailing_);
-  return book;
+  return std::move(trailing_);
 }
 
 namespace {
@@ -119,23 +123,30 @@ std::string describe(const tinyxml2::XMLDocument& doc) {
 
 namespace setplay {
 
-ir::Playbook read_xml(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
-                      const ReadOptions& options) {
+ir::Comments xml::read_xml_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                                const SetplayHandler& handle, const ReadOptions& options) {
   const SourceFile& source = sources.file(file);
-  ir::Playbook empty;
-  empty.file = file;
   std::size_t limit = std::min(options.max_depth, xml::kTinyxml2MaxDepth);
   xml::PrescanResult scan = xml::prescan(source.text(), file, limit, diagnostics);
-  if (!scan.ok) return empty;
+  if (!scan.ok) return {};
 
   tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
   xml::Reader reader(source, file, diagnostics);
   if (doc.Parse(source.text().data(), source.text().size()) != tinyxml2::XML_SUCCESS) {
     diagnostics.report(diag::xml_malformed(reader.loc_line(doc.ErrorLineNum()), xml::describe(doc)));
-    return empty;
+    return {};
   }
   reader.index(doc, scan);
-  return reader.playbook(doc);
+  return reader.each_setplay(doc, handle);
+}
+
+ir::Playbook read_xml(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                      const ReadOptions& options) {
+  ir::Playbook book;
+  book.file = file;
+  book.trailing_comments = xml::read_xml_each(
+      sources, file, diagnostics, [&](ir::Setplay&& sp) { book.setplays.push_back(std::move(sp)); }, options);
+  return book;
 }
 
 }  // namespace setplay

@@ -52,6 +52,9 @@ class Reader {
   // Learns where each element's tag is, for columns; without it, lines.
   void index(tinyxml2::XMLDocument& doc, PrescanResult& scan);
   ir::Playbook playbook(const tinyxml2::XMLDocument& doc);
+  // Hands each setplay to `handle` as it is read from the DOM; returns the
+  // comments after the last one.
+  ir::Comments each_setplay(const tinyxml2::XMLDocument& doc, const SetplayHandler& handle);
 
   // --- forms, one family per file ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
@@ -236,5 +239,9 @@ bool Reader::list(const XMLElement* holder, bool allow_empty, F item) {
   }
   return ok;
 }
+
+// read_xml, handing each setplay over as it is read (read_source_each).
+ir::Comments read_xml_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                           const SetplayHandler& handle, const ReadOptions& options);
 
 }  // namespace setplay::xml

@@ -56,9 +56,10 @@ using SetplayHandler = std::function<void(ir::Setplay&&)>;
 // Reads like read_source, but hands each setplay to `handle` as soon as it is
 // read instead of collecting a playbook, so that checking a large file needs
 // the memory of one setplay, not of all. The s-expression reader streams; the
-// XML and binary readers read the whole document first and then hand the
-// setplays over one by one, freeing each. Returns the comments after the
-// last form.
+// XML reader keeps tinyxml2's DOM of the whole file but builds and hands over
+// one setplay at a time; the binary reader decodes the whole playbook first
+// and hands the setplays over one by one, freeing each. Returns the comments
+// after the last form.
 ir::Comments read_source_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
                               const SetplayHandler& handle, const ReadOptions& options = {});
 
