@@ -1,5 +1,7 @@
 #include "setplay/diagnostics/source.hpp"
 
+#include <cstring>
+
 #include <algorithm>
 
 namespace setplay {
@@ -10,8 +12,14 @@ SourceFile::SourceFile(std::string path, std::string text)
 void SourceFile::index_lines() const {
   if (!line_starts_.empty()) return;
   line_starts_.push_back(0);
-  for (std::uint32_t i = 0; i < text_.size(); ++i) {
-    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  // memchr skips whole lines at a time; a byte loop was 4% of `lint`.
+  const char* begin = text_.data();
+  const char* end = begin + text_.size();
+  for (const char* p = begin; p < end;) {
+    const auto* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (nl == nullptr) break;
+    line_starts_.push_back(static_cast<std::uint32_t>(nl - begin + 1));
+    p = nl + 1;
   }
 }
 

@@ -1,5 +1,7 @@
 #include "parser.hpp"
 
+#include <cstdlib>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -317,7 +319,11 @@ std::optional<std::string_view> Parser::expect_form(Items items) {
 // ------------------------------------------------------------ keyword args
 
 KeywordArgs::KeywordArgs(Parser& parser, const Parser::Form& form, std::span<const KeySpec> keys)
-    : parser_(parser), form_(form), keys_(keys), seen_(keys.size()) {}
+    : parser_(parser), form_(form), keys_(keys) {
+  // A programming error (a form declared with too many keywords), caught in
+  // every build type: seen_ is indexed by keyword.
+  if (keys.size() > kMaxKeys) std::abort();
+}
 
 bool KeywordArgs::accepts(std::string_view key) const {
   return std::any_of(keys_.begin(), keys_.end(), [&](const KeySpec& k) { return k.name == key; });

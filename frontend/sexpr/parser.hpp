@@ -3,6 +3,7 @@
 // the read_*.cpp files hold one family of forms each.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -201,7 +202,9 @@ class KeywordArgs {
   Parser& parser_;
   const Parser::Form& form_;
   std::span<const KeySpec> keys_;
-  std::vector<std::optional<SourceRange>> seen_;
+  // Fixed room instead of a vector: one allocation less for every form read.
+  static constexpr std::size_t kMaxKeys = 16;
+  std::array<std::optional<SourceRange>, kMaxKeys> seen_{};
   std::size_t last_index_ = 0;
   bool misorder_noted_ = false;
   bool closed_ = false;
