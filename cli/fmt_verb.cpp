@@ -38,7 +38,8 @@ int run_fmt(int argc, char** argv) {
   DiagnosticPrinter printer(common);
   SourceManager sources;
   DiagnosticEngine diagnostics(common.max_errors);
-  Inputs inputs = read_inputs(common.paths, sources, diagnostics);
+  DiagnosticEngine writer_findings(common.max_errors);
+  FormattedInputs inputs = format_inputs(common.paths, sources, diagnostics, writer_findings);
   printer.flush(diagnostics, sources);
   if (inputs.io_failed || diagnostics.has_errors()) {
     printer.summary(diagnostics);
@@ -46,17 +47,15 @@ int run_fmt(int argc, char** argv) {
   }
 
   // fmt formats text; a binary playbook has no layout to keep canonical.
-  for (const Input& in : inputs.files) {
+  for (const FormattedInput& in : inputs.files) {
     if (in.format == InputFormat::binary) {
       std::cerr << "setplaytool fmt: error: `" << in.path
                 << "` is a binary playbook; `setplaytool decode` prints it as text\n";
       return kUsageOrIo;
     }
   }
-  std::vector<std::string> canonical;
-  for (const Input& in : inputs.files) {
-    if (auto text = write_as(in.format, in.playbook, diagnostics)) canonical.push_back(std::move(*text));
-  }
+  // What the XML writer cannot represent.
+  for (Diagnostic& d : writer_findings.take()) diagnostics.report(std::move(d));
   printer.flush(diagnostics, sources);
   if (diagnostics.has_errors()) {
     printer.summary(diagnostics);
@@ -64,21 +63,20 @@ int run_fmt(int argc, char** argv) {
   }
 
   bool differs = false;
-  for (std::size_t i = 0; i < inputs.files.size(); ++i) {
-    const Input& in = inputs.files[i];
+  for (const FormattedInput& in : inputs.files) {
     std::string_view original = sources.file(in.file).text();
     if (check) {
-      std::string diff = unified_diff(original, canonical[i], in.path, in.path);
+      std::string diff = unified_diff(original, in.text, in.path, in.path);
       differs = differs || !diff.empty();
       std::cout << diff;
     } else if (in_place) {
-      if (original == canonical[i]) continue;  // an unchanged file keeps its time stamp
-      if (auto error = write_file_atomically(in.path, canonical[i])) {
+      if (original == in.text) continue;  // an unchanged file keeps its time stamp
+      if (auto error = write_file_atomically(in.path, in.text)) {
         std::cerr << "setplaytool fmt: error: " << *error << '\n';
         return kUsageOrIo;
       }
     } else {
-      std::cout << canonical[i];
+      std::cout << in.text;
     }
   }
   std::cout.flush();

@@ -30,6 +30,23 @@ struct Inputs {
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
                    std::optional<InputFormat> format = std::nullopt);
 
+// fmt's reading: each text input is written in its own syntax while it is
+// read, one setplay at a time, so that no playbook is ever held whole. What
+// the writer cannot represent goes to `writer_findings`; a binary input is
+// read (to report its errors) but gets no text.
+struct FormattedInput {
+  std::string path;
+  FileId file = kNoFile;
+  InputFormat format = InputFormat::sexpr;
+  std::string text;  // the canonical text
+};
+struct FormattedInputs {
+  std::vector<FormattedInput> files;
+  bool io_failed = false;
+};
+FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManager& sources,
+                              DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings);
+
 // Checks --color and that there is an input; prints the usage error and
 // returns an exit code, or -1 when all is well.
 int check_common_usage(std::string_view verb, const CommonOptions& common);

@@ -45,19 +45,20 @@ class Layout {
  public:
   explicit Layout(std::size_t width) : width_(width) {}
 
-  void playbook(const ir::Playbook& book) {
-    for (std::size_t i = 0; i < book.setplays.size(); ++i) {
-      Node sp = writer::build_setplay(book.setplays[i]);
-      measure(sp);
-      if (i > 0) newline(0);
-      comments(sp, 0);
-      node(sp, 0, 0);
-      newline(0);
-    }
-    if (!book.trailing_comments.empty()) {
-      if (!book.setplays.empty()) newline(0);
-      for (const auto& c : book.trailing_comments) comment_line(c, 0);
-    }
+  void setplay(const ir::Setplay& sp) {
+    Node n = writer::build_setplay(sp);
+    measure(n);
+    if (setplays_ > 0) newline(0);
+    comments(n, 0);
+    node(n, 0, 0);
+    newline(0);
+    ++setplays_;
+  }
+
+  void trailing(const ir::Comments& cs) {
+    if (cs.empty()) return;
+    if (setplays_ > 0) newline(0);
+    for (const auto& c : cs) comment_line(c, 0);
   }
 
   std::string take() { return std::move(out_); }
@@ -157,6 +158,7 @@ class Layout {
   }
 
   std::size_t width_;
+  std::size_t setplays_ = 0;
   std::size_t column_ = 0;
   std::string out_;
 };
@@ -164,9 +166,22 @@ class Layout {
 }  // namespace
 
 std::string write_sexpr(const ir::Playbook& playbook, const SexprWriteOptions& options) {
-  Layout layout(options.line_width);
-  layout.playbook(playbook);
-  return layout.take();
+  SexprStreamWriter out(options);
+  for (const ir::Setplay& sp : playbook.setplays) out.setplay(sp);
+  return out.finish(playbook.trailing_comments);
+}
+
+struct SexprStreamWriter::Impl : Layout {
+  using Layout::Layout;
+};
+
+SexprStreamWriter::SexprStreamWriter(const SexprWriteOptions& options)
+    : impl_(std::make_unique<Impl>(options.line_width)) {}
+SexprStreamWriter::~SexprStreamWriter() = default;
+void SexprStreamWriter::setplay(const ir::Setplay& sp) { impl_->setplay(sp); }
+std::string SexprStreamWriter::finish(const ir::Comments& trailing_comments) {
+  impl_->trailing(trailing_comments);
+  return impl_->take();
 }
 
 }  // namespace setplay

@@ -48,20 +48,32 @@ std::size_t depth(const Node& n) {
 
 class XmlWriter {
  public:
-  std::string run(const ir::Playbook& book) {
-    out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    std::string root = fmt::format("playbook xmlns=\"{}\" formatVersion=\"{}\"", kXmlWriterNamespace,
-                                   kXmlWriterFormatVersion);
-    bool trailing = !book.trailing_comments.empty();
-    if (book.setplays.empty() && !trailing) {
-      out_ += fmt::format("<{}/>\n", root);
+  void setplay(const ir::Setplay& sp) {
+    open_root();
+    positional(writer::build_setplay(sp), kIndent);
+  }
+
+  std::string finish(const ir::Comments& trailing) {
+    if (!root_open_ && trailing.empty()) {
+      out_ = std::string(kDeclaration) + fmt::format("<{}/>\n", root());
       return std::move(out_);
     }
-    out_ += fmt::format("<{}>\n", root);
-    for (const ir::Setplay& sp : book.setplays) positional(writer::build_setplay(sp), kIndent);
-    if (trailing) comments(book.trailing_comments, kIndent);
+    open_root();
+    comments(trailing, kIndent);
     out_ += "</playbook>\n";
     return std::move(out_);
+  }
+
+ private:
+  static constexpr std::string_view kDeclaration = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  static std::string root() {
+    return fmt::format("playbook xmlns=\"{}\" formatVersion=\"{}\"", kXmlWriterNamespace, kXmlWriterFormatVersion);
+  }
+  void open_root() {
+    if (root_open_) return;
+    root_open_ = true;
+    out_ += kDeclaration;
+    out_ += fmt::format("<{}>\n", root());
   }
 
  private:
@@ -129,30 +141,44 @@ class XmlWriter {
   }
 
   std::string out_;
+  bool root_open_ = false;
 };
-
-Location where(const ir::Playbook& book, SourceRange range) { return {book.file, range, Precision::column}; }
 
 }  // namespace
 
-bool check_xml(const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
+bool check_xml(const ir::Setplay& sp, FileId file, DiagnosticEngine& diagnostics) {
   bool ok = true;
-  for (const ir::Setplay& sp : playbook.setplays) {
-    if (sp.comment) {
-      if (auto bad = writer::first_unrepresentable(sp.comment->text)) {
-        diagnostics.report(diag::xml_unrepresentable(where(playbook, sp.comment->range), *bad));
-        ok = false;
-      }
-    }
-    std::size_t levels = 1 + depth(writer::build_setplay(sp));  // under `<playbook>`
-    if (levels > kXmlWriterMaxDepth) {
-      diagnostics.report(diag::xml_too_deep(where(playbook, sp.range), levels, kXmlWriterMaxDepth));
+  if (sp.comment) {
+    if (auto bad = writer::first_unrepresentable(sp.comment->text)) {
+      diagnostics.report(diag::xml_unrepresentable({file, sp.comment->range, Precision::column}, *bad));
       ok = false;
     }
+  }
+  std::size_t levels = 1 + depth(writer::build_setplay(sp));  // under `<playbook>`
+  if (levels > kXmlWriterMaxDepth) {
+    diagnostics.report(diag::xml_too_deep({file, sp.range, Precision::column}, levels, kXmlWriterMaxDepth));
+    ok = false;
   }
   return ok;
 }
 
-std::string write_xml(const ir::Playbook& playbook) { return XmlWriter().run(playbook); }
+bool check_xml(const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
+  bool ok = true;
+  for (const ir::Setplay& sp : playbook.setplays) ok = check_xml(sp, playbook.file, diagnostics) && ok;
+  return ok;
+}
+
+std::string write_xml(const ir::Playbook& playbook) {
+  XmlStreamWriter out;
+  for (const ir::Setplay& sp : playbook.setplays) out.setplay(sp);
+  return out.finish(playbook.trailing_comments);
+}
+
+struct XmlStreamWriter::Impl : XmlWriter {};
+
+XmlStreamWriter::XmlStreamWriter() : impl_(std::make_unique<Impl>()) {}
+XmlStreamWriter::~XmlStreamWriter() = default;
+void XmlStreamWriter::setplay(const ir::Setplay& sp) { impl_->setplay(sp); }
+std::string XmlStreamWriter::finish(const ir::Comments& trailing_comments) { return impl_->finish(trailing_comments); }
 
 }  // namespace setplay

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "setplay/ir/ir.hpp"
@@ -16,5 +17,23 @@ struct SexprWriteOptions {
 
 // Never fails and never reads source ranges (XML input has line-only ranges).
 std::string write_sexpr(const ir::Playbook& playbook, const SexprWriteOptions& options = {});
+
+// write_sexpr one setplay at a time, for a reader that hands them over one by
+// one (read_source_each): the same text, without holding the playbook.
+class SexprStreamWriter {
+ public:
+  explicit SexprStreamWriter(const SexprWriteOptions& options = {});
+  ~SexprStreamWriter();
+  SexprStreamWriter(const SexprStreamWriter&) = delete;
+  SexprStreamWriter& operator=(const SexprStreamWriter&) = delete;
+
+  void setplay(const ir::Setplay& setplay);
+  // Adds the comments after the last setplay and returns the text.
+  std::string finish(const ir::Comments& trailing_comments);
+
+ private:
+  struct Impl;  // the layout, in sexpr_writer.cpp
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace setplay

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -22,9 +23,29 @@ inline constexpr std::size_t kXmlWriterMaxDepth = 98;
 // U+FFFF), and nesting deeper than kXmlWriterMaxDepth elements. `;` comments
 // can always be written (they are escaped). True when all is representable.
 bool check_xml(const ir::Playbook& playbook, DiagnosticEngine& diagnostics);
+// The same for one setplay read from `file`.
+bool check_xml(const ir::Setplay& setplay, FileId file, DiagnosticEngine& diagnostics);
 
 // The XML document; never reads source ranges. Call check_xml first: a
 // character XML cannot hold is written as U+FFFD.
 std::string write_xml(const ir::Playbook& playbook);
+
+// write_xml one setplay at a time, for a reader that hands them over one by
+// one (read_source_each): the same document, without holding the playbook.
+class XmlStreamWriter {
+ public:
+  XmlStreamWriter();
+  ~XmlStreamWriter();
+  XmlStreamWriter(const XmlStreamWriter&) = delete;
+  XmlStreamWriter& operator=(const XmlStreamWriter&) = delete;
+
+  void setplay(const ir::Setplay& setplay);
+  // Adds the comments after the last setplay and returns the document.
+  std::string finish(const ir::Comments& trailing_comments);
+
+ private:
+  struct Impl;  // the layout, in xml_writer.cpp
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace setplay
