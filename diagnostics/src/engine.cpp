@@ -2,10 +2,45 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 namespace setplay {
 
 namespace {
+
+// Messages quote the input (`unknown keyword `{}``), and the input may be
+// hostile: a 100 MB keyword, a 10,000-digit number. A message longer than
+// kLongMessage has every `quoted` span longer than kMaxQuoted cut to its first
+// kKeptQuoted bytes and `...`, so no diagnostic echoes megabytes. Ordinary
+// messages are never that long and stay exactly as formatted.
+constexpr std::size_t kLongMessage = 256;
+constexpr std::size_t kMaxQuoted = 64;
+constexpr std::size_t kKeptQuoted = 40;
+
+void elide_long_quotes(std::string& message) {
+  if (message.size() <= kLongMessage) return;
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < message.size()) {
+    std::size_t open = message.find('`', pos);
+    std::size_t close = open == std::string::npos ? open : message.find('`', open + 1);
+    if (close == std::string::npos) break;
+    std::size_t length = close - open - 1;
+    if (length <= kMaxQuoted) {
+      out.append(message, pos, close + 1 - pos);
+    } else {
+      std::size_t keep = kKeptQuoted;
+      // Never cut a UTF-8 sequence: back up to the byte that starts one.
+      while (keep > 0 && (static_cast<unsigned char>(message[open + 1 + keep]) & 0xC0) == 0x80) --keep;
+      out.append(message, pos, open + 1 + keep - pos);
+      out += "...`";
+    }
+    pos = close + 1;
+  }
+  out.append(message, std::min(pos, message.size()));
+  message = std::move(out);
+}
+
 constexpr std::array kInfos = {
 #define SETPLAY_DIAGNOSTIC(name, code, severity, format) \
   DiagnosticInfo{#name, code, Severity::severity, format},
@@ -60,6 +95,8 @@ void DiagnosticEngine::report(Diagnostic diagnostic) {
   } else if (diagnostic.severity == Severity::warning) {
     ++warnings_;
   }
+  elide_long_quotes(diagnostic.message);
+  for (Note& note : diagnostic.notes) elide_long_quotes(note.message);
   diagnostics_.push_back(std::move(diagnostic));
   if (max_errors_ != 0 && errors_ >= max_errors_) {
     limit_reached_ = true;
