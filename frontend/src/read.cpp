@@ -9,7 +9,9 @@
 #include <iterator>
 #include <memory>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "../sexpr/parser.hpp"
 
@@ -57,19 +59,40 @@ std::optional<FileId> load_file(const std::string& path, SourceManager& sources,
       return std::nullopt;
     }
   } else {
-    errno = 0;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!in) {
+    // O_NONBLOCK: a plain open of a FIFO waits for a writer, forever if none
+    // comes. Reads block again once the file is open (see below).
+    int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
       diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(errno)));
+      return std::nullopt;
+    }
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(::fdopen(fd, "rb"), &std::fclose);
+    if (!in) {
+      int error = errno;
+      ::close(fd);
+      diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(error)));
       return std::nullopt;
     }
     // Refuse an oversized regular file before reading a byte of it.
     struct stat info {};
-    if (fstat(fileno(in.get()), &info) == 0 && S_ISREG(info.st_mode) &&
+    if (fstat(fd, &info) == 0 && S_ISREG(info.st_mode) &&
         static_cast<std::uintmax_t>(info.st_size) > kMaxFileSize) {
       diagnostics.report(diag::file_too_large(Location{}, path, kMaxFileSize));
       return std::nullopt;
     }
+    if (S_ISFIFO(info.st_mode)) {
+      // With no writer connected, a FIFO reads as end-of-file at once; with one
+      // that has not written yet, as EAGAIN. The first is refused: an empty
+      // playbook would pass for a clean one.
+      char first = 0;
+      ssize_t n = ::read(fd, &first, 1);
+      if (n == 0) {
+        diagnostics.report(diag::cannot_read(Location{}, path, "it is a FIFO that no process is writing to"));
+        return std::nullopt;
+      }
+      if (n == 1) text.push_back(first);
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     if (!slurp(in.get(), text)) {
       // EISDIR arrives here: fopen succeeds on a directory, fread fails.
       diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(errno)));
