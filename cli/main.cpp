@@ -1,4 +1,7 @@
 // setplaytool: dispatches to one verb per file.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string_view>
@@ -79,11 +82,29 @@ int dispatch(int argc, char** argv) {
   return verb->run(argc - 1, argv + 1);
 }
 
+// Output that never reached standard output (`> /dev/full`, a full disk) must
+// not end in success. A failed write leaves std::cout bad and stdout's error
+// flag set. The final flush gives errno when something was still buffered;
+// otherwise the verb's own flush failed last, and its errno is still the
+// current one (nothing after it reports errors).
+int check_stdout(int code) {
+  int earlier = errno;
+  errno = 0;
+  std::cout.flush();
+  bool failed = std::fflush(stdout) != 0;
+  int error = errno != 0 ? errno : earlier;
+  failed = failed || std::ferror(stdout) != 0 || !std::cout;
+  if (!failed) return code;
+  std::cerr << "setplaytool: error: cannot write standard output: "
+            << (error != 0 ? std::strerror(error) : "write error") << '\n';
+  return code == kInternal ? code : kUsageOrIo;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    return dispatch(argc, argv);
+    return check_stdout(dispatch(argc, argv));
   } catch (const std::exception& e) {
     std::cerr << "setplaytool: internal error: " << e.what() << '\n';
   } catch (...) {
