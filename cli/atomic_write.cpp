@@ -65,7 +65,12 @@ std::optional<std::string> write_file_atomically(const std::string& path, std::s
 
   struct stat old {};
   bool exists = ::stat(target.c_str(), &old) == 0;
-  if (exists && !S_ISREG(old.st_mode)) return failure(path, EINVAL);
+  // Only a regular file can be replaced by a rename; a directory, a device
+  // (`-o /dev/full`) or a FIFO is refused before anything is written.
+  if (exists && S_ISDIR(old.st_mode)) return failure(path, EISDIR);
+  if (exists && !S_ISREG(old.st_mode)) {
+    return fmt::format("cannot write `{}`: not a regular file (`-o -` writes to standard output)", path);
+  }
   mode_t mode = exists ? (old.st_mode & 07777) : default_mode();
 
   std::string pattern = (fs::path(dir) / ("." + target.filename().string() + ".setplaytool-XXXXXX")).string();
