@@ -4,6 +4,7 @@
 #include "setplay/backends/dot_writer.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -115,10 +116,13 @@ class Writer {
     bool uses_finish = false, uses_abort = sp.abort_condition.has_value();
     std::vector<std::int64_t> missing;
     std::string edges;
+    // Step id -> index of the first step with it, built once: searching the
+    // steps for every transition made 100,000 steps take minutes.
+    std::unordered_map<std::int64_t, std::size_t> index_of;
+    index_of.reserve(sp.steps.size());
+    for (std::size_t j = 0; j < sp.steps.size(); ++j) index_of.try_emplace(sp.steps[j].id.value, j);
     auto target_of = [&](std::int64_t id) -> std::string {
-      for (std::size_t j = 0; j < sp.steps.size(); ++j) {
-        if (sp.steps[j].id.value == id) return n.step(j);
-      }
+      if (auto it = index_of.find(id); it != index_of.end()) return n.step(it->second);
       if (std::find(missing.begin(), missing.end(), id) == missing.end()) missing.push_back(id);
       return n.missing(id);
     };
