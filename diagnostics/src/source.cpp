@@ -38,8 +38,9 @@ std::string_view SourceFile::line_text(std::uint32_t line) const {
   index_lines();
   if (line == 0 || line > line_starts_.size()) return {};
   std::size_t begin = line_starts_[line - 1];
-  std::size_t end = text_.find('\n', begin);
-  if (end == std::string::npos) end = text_.size();
+  // The next line's start gives the end without a scan: rendering many
+  // diagnostics on one 100 MB line must not read the line once per diagnostic.
+  std::size_t end = line < line_starts_.size() ? line_starts_[line] - 1 : text_.size();
   if (end > begin && text_[end - 1] == '\r') --end;
   return std::string_view(text_).substr(begin, end - begin);
 }
