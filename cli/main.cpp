@@ -4,6 +4,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string_view>
 
 #include "common.hpp"
@@ -105,6 +106,10 @@ int check_stdout(int code) {
 int main(int argc, char** argv) {
   try {
     return check_stdout(dispatch(argc, argv));
+  } catch (const std::bad_alloc&) {
+    // An input too large for the memory at hand (or an RLIMIT_AS) ends here,
+    // said plainly rather than as an internal error with no explanation.
+    std::cerr << "setplaytool: error: out of memory: the input needs more memory than is available\n";
   } catch (const std::exception& e) {
     std::cerr << "setplaytool: internal error: " << e.what() << '\n';
   } catch (...) {
