@@ -61,3 +61,21 @@ add_test(NAME drawing/end-to-end COMMAND Python3::Interpreter ${CMAKE_CURRENT_SO
 add_test(NAME drawing/chromium COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/drawing/chromium_test.py
                                        $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples/playon-one-two.setplay)
 set_tests_properties(drawing/end-to-end drawing/chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# --- hostile inputs and "nothing lost" (docs/hardening.md): one test per case --
+# Under ASan the address-space limit is left out (ASan reserves terabytes of it).
+set(hostile_cases sexpr_deep_nesting xml_deep_nesting long_line errors_on_one_long_line huge_number million_setplays many_steps
+    nul_and_invalid_utf8 billion_laughs unreadable symlink_loop
+    batch_with_one_bad_file full_device full_disk read_only_directory)
+set(hostile_flags --build-type "${CMAKE_BUILD_TYPE}")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
+  list(APPEND hostile_flags --sanitized)
+endif()
+foreach(name IN LISTS hostile_cases)
+  add_test(NAME hostile/${name}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_test.py
+                   --tool $<TARGET_FILE:setplaytool> ${hostile_flags} ${name})
+  set_tests_properties(hostile/${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+endforeach()
+# The big ones need up to a few GB of disk and memory each: one at a time.
+set_tests_properties(hostile/long_line hostile/million_setplays hostile/many_steps PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,552 @@
+#!/usr/bin/env python3
+"""Hostile inputs and "nothing lost" (issue 7, parts 3 and 4), through the CLI.
+
+    hostile_test.py --tool PATH [--sanitized] [--build-type T] CASE...   run cases
+    hostile_test.py --list                                 print every case name
+
+Each case generates its input in a fresh temporary directory (nothing large is
+committed), runs `setplaytool` under a wall-clock timeout and, unless the build
+is sanitized (ASan reserves terabytes of address space), an address-space limit,
+and checks the exit code, the diagnostic code, the `file:line:col` location and
+that the process neither died of a signal nor printed a sanitizer report. The
+measured wall time and peak RSS of every run are printed, for docs/hardening.md.
+
+Exit status: 0 passed, 1 failed, 77 skipped (a case that needs mount(2) or
+another privilege this machine does not grant).
+"""
+import argparse
+import os
+import re
+import resource
+import shutil
+import signal
+import stat
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+TIMEOUT = 120                # seconds per run: generous for Debug+ASan on a loaded 2-core machine
+MEMORY_LIMIT = 2 << 30       # RLIMIT_AS in non-sanitized builds
+SKIP = 77
+
+TOOL = None
+SANITIZED = False
+FULL = False  # the issue's full sizes; see main()
+
+
+class Skip(Exception):
+    pass
+
+
+class Failure(Exception):
+    pass
+
+
+def check(ok, what):
+    if not ok:
+        raise Failure(what)
+
+
+# --- running the tool ---------------------------------------------------------
+
+class Result:
+    def __init__(self, code, sig, stdout, stderr, seconds, rss_kib):
+        self.code, self.signal, self.stdout, self.stderr = code, sig, stdout, stderr
+        self.seconds, self.rss_kib = seconds, rss_kib
+
+
+def _limits(memory=MEMORY_LIMIT):
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+    if not SANITIZED:
+        resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
+
+
+def run(args, cwd, stdin=None, label=None, timeout=TIMEOUT, memory=MEMORY_LIMIT):
+    """Runs the tool; returns a Result. Fails the case on a timeout, a signal
+    or a sanitizer report. stdout and stderr go to files (no pipe can fill)."""
+    out_path, err_path = os.path.join(cwd, ".stdout"), os.path.join(cwd, ".stderr")
+    with open(out_path, "wb") as out, open(err_path, "wb") as err:
+        stdin_file = open(stdin, "rb") if stdin else subprocess.DEVNULL
+        start = time.monotonic()
+        p = subprocess.Popen([TOOL, *args], cwd=cwd, stdin=stdin_file, stdout=out, stderr=err,
+                             preexec_fn=lambda: _limits(memory))
+        timed_out = []
+
+        def kill():
+            timed_out.append(True)
+            p.kill()
+
+        timer = threading.Timer(timeout, kill)
+        timer.start()
+        _, status, usage = os.wait4(p.pid, 0)
+        timer.cancel()
+        p.returncode = 0  # reaped here; keep Popen from waiting again
+        seconds = time.monotonic() - start
+        if stdin:
+            stdin_file.close()
+    with open(out_path, "rb") as f:
+        stdout = f.read()
+    with open(err_path, "rb") as f:
+        stderr = f.read(1 << 20).decode("utf-8", "replace")
+    os.unlink(out_path)
+    os.unlink(err_path)
+    code = os.WEXITSTATUS(status) if os.WIFEXITED(status) else None
+    sig = os.WTERMSIG(status) if os.WIFSIGNALED(status) else None
+    r = Result(code, sig, stdout, stderr, seconds, usage.ru_maxrss)
+    print(f"  {label or ' '.join(args)[:70]}: exit {code if sig is None else 'signal ' + str(sig)}, "
+          f"{seconds:.2f} s, peak RSS {usage.ru_maxrss / 1024:.1f} MiB")
+    check(not timed_out, f"no answer within {timeout} s")
+    check(sig is None, f"killed by signal {sig}; stderr:\n{stderr[-3000:]}")
+    check("Sanitizer" not in stderr and "runtime error:" not in stderr, f"sanitizer report:\n{stderr[-3000:]}")
+    check("terminate called" not in stderr, f"uncaught exception:\n{stderr[-3000:]}")
+    return r
+
+
+def expect(r, code, diag=None, location=None, max_stderr=64 << 10):
+    """Exit code; a diagnostic with code `diag` at `location` (a regex for the
+    `file:line:col` prefix); stderr of bounded size (no 100 MB echo)."""
+    check(r.code == code, f"exit {r.code}, expected {code}; stderr:\n{r.stderr[:3000]}")
+    if diag:
+        check(f"[{diag}]" in r.stderr, f"no [{diag}] in stderr:\n{r.stderr[:3000]}")
+    if location:
+        pattern = rf"^{location}: (error|warning|note): .*\[{diag}\]$" if diag else rf"^{location}: "
+        check(re.search(pattern, r.stderr, re.M), f"no diagnostic at `{location}`:\n{r.stderr[:3000]}")
+    check(len(r.stderr) <= max_stderr, f"{len(r.stderr)} bytes of stderr (limit {max_stderr})")
+
+
+def write(path, data):
+    with open(path, "wb") as f:
+        f.write(data.encode() if isinstance(data, str) else data)
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def listing(directory):
+    return sorted(os.listdir(directory))
+
+
+# --- inputs -----------------------------------------------------------------
+
+def setplay(name="corner", sp_id=1, wait="10", x="52"):
+    return (f"(setplay :name {name} :id {sp_id}\n"
+            "  :players (list (playerRole :roleName kicker) (playerRole :roleName receiver))\n"
+            "  :steps (seq\n"
+            f"    (step :id 0 :waitTime {wait} :abortTime 50\n"
+            f"      :participants (list (at kicker (pt :x {x} :y 34)) (at receiver (pt :x 40 :y 25)))\n"
+            "      :condition (playm ck_our)\n"
+            "      :leadPlayer kicker\n"
+            "      :transitions (list\n"
+            "        (nextStep :id 1\n"
+            "          :condition (canPassPl :from kicker :to receiver)\n"
+            "          :directives (do :players kicker :actions (bto :players receiver)))))\n"
+            "    (step :id 1 :abortTime 30\n"
+            "      :participants (list kicker receiver)\n"
+            "      :condition (bowner :players receiver)\n"
+            "      :leadPlayer receiver\n"
+            "      :transitions (list (finish :directives (do :players receiver :actions (shoot)))))))\n")
+
+
+def small_setplay(i, role="k"):
+    """The smallest clean setplay, one line: a million of them is ~110 MB."""
+    return (f"(setplay :name s{i} :id {i} :players (list (playerRole :roleName k)) :steps (seq (step :id 0 "
+            f":participants (list (at k (pt :x 0 :y 0))) :leadPlayer {role} :transitions (list (finish)))))\n")
+
+
+def chain(steps):
+    """One setplay whose steps 0 -> 1 -> ... -> steps-1 -> finish."""
+    parts = ["(setplay :name long :id 1 :players (list (playerRole :roleName k)) :steps (seq\n"]
+    for i in range(steps):
+        nxt = f"(nextStep :id {i + 1})" if i + 1 < steps else "(finish)"
+        parts.append(f"(step :id {i} :participants (list (at k (pt :x 0 :y 0))) :leadPlayer k "
+                     f":transitions (list {nxt}))\n")
+    parts.append("))\n")
+    return "".join(parts)
+
+
+XML_HEAD = '<?xml version="1.0" encoding="UTF-8"?>\n'
+
+# --- cases: hostile inputs -----------------------------------------------------
+
+CASES = {}
+
+
+def case(fn):
+    CASES[fn.__name__] = fn
+    return fn
+
+
+@case
+def sexpr_deep_nesting(tmp):
+    n = 1_000_000
+    # Conditions are read by recursion: `(and (and ...` a million deep.
+    text = setplay().replace("(playm ck_our)", "(and " * n + "(playm ck_our)" + ")" * n, 1)
+    write(f"{tmp}/deep.setplay", text)
+    expect(run(["lint", "deep.setplay"], tmp), 1, "SP0103", r"deep\.setplay:6:\d+")
+    # Bare parentheses where a value is expected are skipped (iteratively).
+    write(f"{tmp}/bare.setplay", "(setplay :name x :steps " + "(" * n + ")" * n + ")\n")
+    expect(run(["lint", "bare.setplay"], tmp), 1, "SP0110", r"bare\.setplay:1:25")
+    # Never closed either: the reader must not recurse to report the open forms.
+    write(f"{tmp}/open.setplay", "(" * n)
+    expect(run(["lint", "open.setplay"], tmp), 1, "SP0101", r"open\.setplay:1:1")
+
+
+@case
+def xml_deep_nesting(tmp):
+    n = 1_000_000
+    write(f"{tmp}/deep.xml", XML_HEAD + "<playbook>" + "<a>" * n + "</a>" * n + "</playbook>\n")
+    expect(run(["lint", "deep.xml"], tmp), 1, "SP0103", r"deep\.xml:2:\d+")
+    write(f"{tmp}/open.xml", XML_HEAD + "<playbook>" + "<a>" * n)
+    expect(run(["lint", "open.xml"], tmp), 1, "SP0103", r"open\.xml:2:\d+")
+
+
+@case
+def long_line(tmp):
+    size = (30 if SANITIZED else 100) << 20  # under ASan, each 100 MB run takes ~20 s
+    # 100 MB of blanks on one line, then an error: the source line is windowed.
+    text = setplay().replace("\n", " ")
+    head = "(setplay :name corner :id 1 "
+    write(f"{tmp}/wide.setplay", head + " " * size + ":bogus 1 " + text[len(head):])
+    col = len(head) + size + 1
+    r = run(["lint", "wide.setplay"], tmp)
+    expect(r, 1, "SP0105", rf"wide\.setplay:1:{col}", max_stderr=4096)
+    check("..." in r.stderr or "…" in r.stderr, f"the long line is not windowed:\n{r.stderr}")
+    # One 100 MB token: the message must not quote all of it.
+    write(f"{tmp}/token.setplay", head + ":" + "a" * size + " 1 " + text[len(head):])
+    r = run(["lint", "token.setplay"], tmp)
+    expect(r, 1, "SP0105", rf"token\.setplay:1:{len(head) + 1}", max_stderr=4096)
+    # 100 MB of free text on one line is valid: `fmt` gives it back unchanged.
+    write(f"{tmp}/comment.setplay", setplay().replace(":id 1", ":id 1 :comment (" + "x " * (size // 2) + ")", 1))
+    r = run(["fmt", "--check", "comment.setplay"], tmp)
+    check(r.code in (0, 1) and r.stderr == "", f"fmt --check: exit {r.code}\n{r.stderr[:2000]}")
+
+
+@case
+def errors_on_one_long_line(tmp):
+    # 20,000 bad setplays on one 2 MB line, every error shown: rendering each
+    # must not rescan the line (that was 20,000 x 2 MB: 39 s instead of 16 s).
+    n = 5_000 if SANITIZED else 20_000
+    write(f"{tmp}/line.setplay", "".join(small_setplay(i, role="x").rstrip("\n") + " " for i in range(1, n + 1)))
+    r = run(["lint", "--max-errors", "0", "line.setplay"], tmp, label=f"lint: {n} errors on one line")
+    expect(r, 1, "SP1004", r"line\.setplay:1:\d+", max_stderr=1 << 30)
+    check(r.stderr.count("[SP1004]") >= min(n, 1000), "not every error was reported")
+
+
+@case
+def huge_number(tmp):
+    digits = "9" * 10_000
+    write(f"{tmp}/wait.setplay", setplay(wait=digits))
+    r = run(["lint", "wait.setplay"], tmp)
+    expect(r, 1, "SP0201", r"wait\.setplay:4:27", max_stderr=4096)
+    write(f"{tmp}/point.setplay", setplay(x=digits))
+    r = run(["lint", "point.setplay"], tmp)
+    expect(r, 1, "SP0201", r"point\.setplay:5:\d+", max_stderr=4096)
+    # 10,000 digits after the point are a number in range: accepted.
+    write(f"{tmp}/fraction.setplay", setplay(x="1." + "1" * 10_000))
+    expect(run(["lint", "fraction.setplay"], tmp), 0)
+    # The same in XML, in an attribute.
+    r = run(["convert", "--to", "xml", "wait.setplay"], tmp)
+    check(r.code == 1, "convert of an out-of-range number")
+    write(f"{tmp}/ok.setplay", setplay())
+    xml = run(["convert", "--to", "xml", "ok.setplay"], tmp).stdout.decode()
+    check('"52"' in xml, "the XML has the x coordinate as an attribute")
+    write(f"{tmp}/point.xml", xml.replace('"52"', '"' + digits + '"', 1))
+    r = run(["lint", "point.xml"], tmp)
+    expect(r, 1, "SP0201", r"point\.xml:\d+:\d+", max_stderr=4096)
+
+
+@case
+def million_setplays(tmp):
+    # A million setplays take ~150 s and 3.6 GB in a Debug build (~3.6 KB of
+    # IR per minimal setplay, see docs/hardening.md): the full size runs in
+    # optimised builds (or with SETPLAY_HOSTILE_FULL=1), 50,000 in Debug and
+    # 10,000 under sanitizers, to keep the suite within CI's budget.
+    n = 1_000_000 if FULL else 10_000 if SANITIZED else 50_000
+    memory = 6 << 30
+    with open(f"{tmp}/many.setplay", "w") as f:
+        f.writelines(small_setplay(i) for i in range(1, n + 1))
+    expect(run(["lint", "many.setplay"], tmp, label=f"lint: {n} clean setplays", timeout=300, memory=memory), 0)
+    # Each with an error (an undeclared lead player): --max-errors caps output.
+    with open(f"{tmp}/bad.setplay", "w") as f:
+        f.writelines(small_setplay(i, role="x") for i in range(1, n + 1))
+    r = run(["lint", "--max-errors", "5", "bad.setplay"], tmp, label=f"lint --max-errors 5: {n} bad setplays",
+            timeout=300, memory=memory)
+    expect(r, 1, "SP0902", None)
+    check(len(re.findall(r"^bad\.setplay:\d+:\d+: error: ", r.stderr, re.M)) == 5, r.stderr[:3000])
+
+
+@case
+def many_steps(tmp):
+    times = {}
+    small, big = (5_000, 50_000) if SANITIZED else (10_000, 100_000)
+    for steps in (small, big):
+        write(f"{tmp}/s{steps}.setplay", chain(steps))
+        r = run(["lint", f"s{steps}.setplay"], tmp, label=f"lint: one setplay, {steps} steps")
+        expect(r, 0)
+        times[steps] = r.seconds
+    verbs = [["graph"], ["convert", "--to", "dot"], ["convert", "--to", "xml"], ["encode", "-o", "s.spb"]]
+    for verb in verbs if FULL else verbs[:1]:  # ~10 s each in Debug, three times that under ASan
+        r = run([*verb, f"s{big}.setplay"], tmp, label=f"{' '.join(verb)}: {big} steps")
+        expect(r, 0)
+    ratio = times[big] / max(times[small], 0.05)
+    print(f"  10x the steps took {ratio:.1f}x the time")
+    check(ratio < 30, f"lint of {big} steps took {ratio:.1f}x the time of {small}: superlinear")
+
+
+@case
+def nul_and_invalid_utf8(tmp):
+    text = setplay()
+    cases = [
+        ("nul_name.setplay", text.replace("corner", "cor\0ner", 1), "SP0001", r"nul_name\.setplay:1:\d+"),
+        ("nul_comment.setplay", "; a \0 comment\n" + text, "SP0001", r"nul_comment\.setplay:1:\d+"),
+        ("utf8_name.setplay", text.replace(b"corner".decode(), "cor\udcffner", 1), "SP0002", r"utf8_name\.setplay:1:\d+"),
+        ("utf8_comment.setplay", "; caf\udce9\n" + text, "SP0002", r"utf8_comment\.setplay:1:6"),
+        ("utf8_free_text.setplay", text.replace(":id 1", ":id 1 :comment (caf\udce9)", 1), "SP0002",
+         r"utf8_free_text\.setplay:1:\d+"),
+    ]
+    for name, body, code, where in cases:
+        write(f"{tmp}/{name}", body.encode("utf-8", "surrogateescape"))
+        expect(run(["lint", name], tmp), 1, code, where)
+    write(f"{tmp}/ok.setplay", text)
+    xml = run(["convert", "--to", "xml", "ok.setplay"], tmp).stdout
+    for name, body, code in [
+        ("nul.xml", xml.replace(b"corner", b"cor\0ner", 1), "SP0001"),
+        ("utf8.xml", xml.replace(b"corner", b"cor\xffner", 1), "SP0002"),
+        ("utf8_comment.xml", xml.replace(b"<playbook", b"<!-- caf\xe9 -->\n<playbook", 1), "SP0002"),
+    ]:
+        write(f"{tmp}/{name}", body)
+        expect(run(["lint", name], tmp), 1, code, re.escape(name) + r":\d+:\d+")
+
+
+@case
+def billion_laughs(tmp):
+    lol = ['<!DOCTYPE playbook [', ' <!ENTITY lol "lol">']
+    for i in range(1, 10):
+        prev = f"&lol{i - 1};" if i > 1 else "&lol;"
+        lol.append(f' <!ENTITY lol{i} "{prev * 10}">')
+    lol.append("]>")
+    write(f"{tmp}/lol.xml", XML_HEAD + "\n".join(lol) + "\n<playbook>&lol9;</playbook>\n")
+    expect(run(["lint", "lol.xml"], tmp), 1, "SP0302", r"lol\.xml:2:1")
+    # An external entity: refused the same way, nothing is fetched.
+    write(f"{tmp}/xxe.xml", XML_HEAD + '<!DOCTYPE playbook [<!ENTITY x SYSTEM "file:///etc/passwd">]>\n'
+          "<playbook>&x;</playbook>\n")
+    r = run(["lint", "xxe.xml"], tmp)
+    expect(r, 1, "SP0302", r"xxe\.xml:2:1")
+    check("root:" not in r.stderr, "the entity was expanded")
+
+
+@case
+def unreadable(tmp):
+    # A FIFO without a writer: opening it must not block.
+    os.mkfifo(f"{tmp}/fifo.setplay")
+    r = run(["lint", "fifo.setplay"], tmp, timeout=20)
+    expect(r, 2, "SP0901", r"setplaytool")
+    # A directory where a file is expected (fmt -i DIR formats the files below it;
+    # as an output it cannot be replaced).
+    os.mkdir(f"{tmp}/dir")
+    write(f"{tmp}/ok.setplay", setplay())
+    r = run(["convert", "--to", "xml", "-o", "dir", "ok.setplay"], tmp)
+    check(r.code == 2 and "cannot write `dir`" in r.stderr and "directory" in r.stderr.lower(), r.stderr)
+    # A file the kernel refuses to read (EIO on offset 0).
+    expect(run(["lint", "/proc/self/mem"], tmp), 2, "SP0901", None)
+    # Permission denied: tests run as root, for whom mode 000 means nothing;
+    # drop to `nobody` when runuser can.
+    write(f"{tmp}/secret.setplay", setplay())
+    os.chmod(f"{tmp}/secret.setplay", 0)
+    runuser = shutil.which("runuser")
+    if os.geteuid() == 0 and runuser:
+        probe = subprocess.run([runuser, "-u", "nobody", "--", TOOL, "explain", "SP0901"], capture_output=True)
+        if probe.returncode == 0:
+            os.chmod(tmp, 0o755)
+            r = run_as_nobody(runuser, ["lint", f"{tmp}/secret.setplay"], tmp)
+            expect(r, 2, "SP0901", None)
+            check("Permission denied" in r.stderr, r.stderr)
+        else:
+            print("  (nobody cannot run the tool here; permission-denied check skipped)")
+
+
+def run_as_nobody(runuser, args, tmp):
+    global TOOL
+    tool = TOOL
+    try:
+        TOOL = runuser
+        return run(["-u", "nobody", "--", tool, *args], "/", label="as nobody: " + " ".join(args))
+    finally:
+        TOOL = tool
+
+
+@case
+def symlink_loop(tmp):
+    os.makedirs(f"{tmp}/plays/sub")
+    write(f"{tmp}/plays/a.setplay", setplay(name="a", sp_id=1, wait="-1"))
+    write(f"{tmp}/plays/sub/b.setplay", setplay(name="b", sp_id=2, wait="-2"))
+    os.symlink("..", f"{tmp}/plays/sub/up")
+    os.symlink(".", f"{tmp}/plays/self")
+    os.symlink("sub", f"{tmp}/plays/sub2")
+    r = run(["lint", "--max-errors", "0", "plays"], tmp)
+    expect(r, 1, "SP0201", r"plays/a\.setplay:4:27")
+    found = re.findall(r"^(\S+\.setplay):\d+:\d+: error", r.stderr, re.M)
+    check(sorted(found) == ["plays/a.setplay", "plays/sub/b.setplay"], f"files reported: {found}")
+
+
+# --- cases: nothing lost ------------------------------------------------------
+
+@case
+def batch_with_one_bad_file(tmp):
+    ugly = setplay().replace("  ", "      ")  # valid, not canonical
+    for name in ("a", "c"):
+        write(f"{tmp}/{name}.setplay", ugly)
+    bad = ugly.replace(":waitTime 10", ":waitTime", 1) + "(oops"
+    write(f"{tmp}/b.setplay", bad)
+    before = {n: read(f"{tmp}/{n}") for n in listing(tmp)}
+    r = run(["fmt", "-i", "a.setplay", "b.setplay", "c.setplay"], tmp)
+    expect(r, 1, None, r"b\.setplay:\d+:\d+")
+    # fmt -i writes nothing when any input has errors (documented in fmt_verb).
+    check({n: read(f"{tmp}/{n}") for n in listing(tmp)} == before, "a file changed or appeared")
+    # convert -o: the target stays as it was.
+    write(f"{tmp}/out.xml", b"old content\n")
+    r = run(["convert", "--to", "xml", "-o", "out.xml", "a.setplay", "b.setplay"], tmp)
+    expect(r, 1, None, r"b\.setplay:\d+:\d+")
+    check(read(f"{tmp}/out.xml") == b"old content\n", "out.xml changed")
+    r = run(["encode", "-o", "out.xml", "b.setplay"], tmp)
+    expect(r, 1, None, r"b\.setplay:\d+:\d+")
+    check(read(f"{tmp}/out.xml") == b"old content\n", "out.xml changed")
+    # Without the bad file, the good ones are formatted.
+    expect(run(["fmt", "-i", "a.setplay", "c.setplay"], tmp), 0)
+    check(read(f"{tmp}/a.setplay") != ugly.encode() and read(f"{tmp}/b.setplay") == bad.encode(), "fmt -i")
+    check(sorted(listing(tmp)) == ["a.setplay", "b.setplay", "c.setplay", "out.xml"], listing(tmp))
+
+
+@case
+def full_device(tmp):
+    if not os.path.exists("/dev/full"):
+        raise Skip("no /dev/full")
+    write(f"{tmp}/ok.setplay", setplay())
+    for args in (["convert", "--to", "xml", "-o", "/dev/full", "ok.setplay"],
+                 ["encode", "-o", "/dev/full", "ok.setplay"]):
+        r = run(args, tmp)
+        check(r.code == 2 and "cannot write `/dev/full`" in r.stderr, f"exit {r.code}: {r.stderr}")
+    # Standard output on a full device: the failure is reported, not lost.
+    expect(run(["encode", "-o", "s.spb", "ok.setplay"], tmp), 0)
+    for args in (["convert", "--to", "xml", "ok.setplay"], ["convert", "--to", "dot", "ok.setplay"],
+                 ["fmt", "ok.setplay"], ["encode", "-o", "-", "ok.setplay"], ["decode", "s.spb"],
+                 ["dump", "s.spb"], ["ir", "ok.setplay"], ["graph", "ok.setplay"],
+                 ["render", "-o", "-", "ok.setplay"], ["lint", "--format", "json", "ok.setplay"], ["explain", "SP0001"]):
+        r = run_to(args, tmp, "/dev/full")
+        check(r.code == 2 and "No space left on device" in r.stderr,
+              f"{' '.join(args)} > /dev/full: exit {r.code}: {r.stderr[:500]}")
+    check(listing(tmp) == ["ok.setplay", "s.spb"], listing(tmp))
+
+
+def run_to(args, tmp, path):
+    """Runs the tool with stdout on `path` (a device)."""
+    with open(path, "wb") as out:
+        start = time.monotonic()
+        p = subprocess.run([TOOL, *args], cwd=tmp, stdout=out, stderr=subprocess.PIPE, preexec_fn=_limits,
+                           timeout=TIMEOUT)
+    r = Result(p.returncode if p.returncode >= 0 else None, -p.returncode if p.returncode < 0 else None, b"",
+               p.stderr.decode("utf-8", "replace"), time.monotonic() - start, 0)
+    print(f"  {' '.join(args)} > {path}: exit {p.returncode}")
+    check(r.signal is None, f"signal {r.signal}")
+    check("Sanitizer" not in r.stderr and "runtime error:" not in r.stderr, r.stderr)
+    return r
+
+
+def mount_tmpfs(where, options):
+    p = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", where], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise Skip(f"cannot mount a tmpfs here: {p.stderr.strip()}")
+
+
+@case
+def full_disk(tmp):
+    disk = f"{tmp}/disk"
+    os.mkdir(disk)
+    mount_tmpfs(disk, "size=64k")
+    try:
+        # A setplay whose canonical forms are far larger than 64 KiB.
+        big = "".join(setplay(name=f"sp{i}", sp_id=i) for i in range(1, 1000))
+        write(f"{tmp}/big.setplay", big)
+        write(f"{disk}/out.xml", b"old content\n")
+        write(f"{disk}/small.setplay", setplay())
+        for args in (["convert", "--to", "xml", "-o", "disk/out.xml", "big.setplay"],
+                     ["encode", "-o", "disk/out.xml", "big.setplay"],
+                     ["convert", "--to", "sexpr", "-o", "disk/out.xml", "big.setplay"]):
+            r = run(args, tmp)
+            check(r.code == 2 and "cannot write `disk/out.xml`: No space left on device" in r.stderr, r.stderr)
+            check(read(f"{disk}/out.xml") == b"old content\n", "out.xml changed")
+            check(listing(disk) == ["out.xml", "small.setplay"], f"left behind: {listing(disk)}")
+        # fmt -i of a file that fills the disk: 40 KB of non-canonical text,
+        # whose canonical copy does not fit next to it.
+        write(f"{disk}/x.setplay", "".join(setplay(name=f"sp{i}", sp_id=i).replace("  ", "      ")
+                                           for i in range(1, 50)))
+        ugly = read(f"{disk}/x.setplay")
+        r = run(["fmt", "-i", "disk/x.setplay"], tmp)
+        check(r.code == 2 and "cannot write `disk/x.setplay`: No space left on device" in r.stderr, r.stderr)
+        check(read(f"{disk}/x.setplay") == ugly, "x.setplay damaged")
+        check(listing(disk) == ["out.xml", "small.setplay", "x.setplay"], f"left behind: {listing(disk)}")
+    finally:
+        subprocess.run(["umount", disk])
+
+
+@case
+def read_only_directory(tmp):
+    ro = f"{tmp}/ro"
+    os.mkdir(ro)
+    mount_tmpfs(ro, "size=1m")
+    try:
+        ugly = setplay().replace("  ", "      ")
+        write(f"{ro}/x.setplay", ugly)
+        write(f"{ro}/out.xml", b"old content\n")
+        p = subprocess.run(["mount", "-o", "remount,ro", ro], capture_output=True, text=True)
+        if p.returncode != 0:
+            raise Skip(f"cannot remount read-only: {p.stderr.strip()}")
+        r = run(["fmt", "-i", "ro/x.setplay"], tmp)
+        check(r.code == 2 and "cannot write `ro/x.setplay`: Read-only file system" in r.stderr, r.stderr)
+        r = run(["convert", "--to", "xml", "-o", "ro/out.xml", "ro/x.setplay"], tmp)
+        check(r.code == 2 and "Read-only file system" in r.stderr, r.stderr)
+        r = run(["encode", "-o", "ro/new.spb", "ro/x.setplay"], tmp)
+        check(r.code == 2 and "Read-only file system" in r.stderr, r.stderr)
+        check(read(f"{ro}/x.setplay") == ugly.encode() and read(f"{ro}/out.xml") == b"old content\n", "changed")
+        check(listing(ro) == ["out.xml", "x.setplay"], listing(ro))
+    finally:
+        subprocess.run(["umount", ro])
+
+
+def main():
+    global TOOL, SANITIZED, FULL
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--tool")
+    parser.add_argument("--sanitized", action="store_true", help="no address-space limit (ASan)")
+    parser.add_argument("--build-type", default="", help="CMAKE_BUILD_TYPE: optimised builds run the full sizes")
+    parser.add_argument("--list", action="store_true")
+    parser.add_argument("cases", nargs="*")
+    args = parser.parse_args()
+    if args.list:
+        print("\n".join(CASES))
+        return 0
+    TOOL, SANITIZED = os.path.abspath(args.tool), args.sanitized
+    FULL = os.environ.get("SETPLAY_HOSTILE_FULL") == "1" or (
+        not SANITIZED and args.build_type in ("Release", "RelWithDebInfo", "MinSizeRel"))
+    status = 0
+    for name in args.cases or CASES:
+        print(f"{name}:")
+        with tempfile.TemporaryDirectory(prefix=f"hostile-{name}-") as tmp:
+            try:
+                CASES[name](tmp)
+                print(f"PASS {name}")
+            except Skip as e:
+                print(f"SKIP {name}: {e}")
+                status = status or SKIP
+            except Failure as e:
+                print(f"FAIL {name}: {e}")
+                status = 1
+    return 1 if status == 1 else status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
