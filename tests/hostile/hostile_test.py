@@ -215,11 +215,14 @@ def long_line(tmp):
     r = run(["lint", "wide.setplay"], tmp)
     expect(r, 1, "SP0105", rf"wide\.setplay:1:{col}", max_stderr=4096)
     check("..." in r.stderr or "…" in r.stderr, f"the long line is not windowed:\n{r.stderr}")
-    # One 100 MB token: the message must not quote all of it.
+    # One long token (100 MB in optimised builds; 30 MB is enough to show the
+    # quadratic "did you mean" this once hit, and the Debug lexer is slow):
+    # the message must not quote all of it.
+    size = size if FULL else 30 << 20
     write(f"{tmp}/token.setplay", head + ":" + "a" * size + " 1 " + text[len(head):])
     r = run(["lint", "token.setplay"], tmp)
     expect(r, 1, "SP0105", rf"token\.setplay:1:{len(head) + 1}", max_stderr=4096)
-    # 100 MB of free text on one line is valid: `fmt` gives it back unchanged.
+    # Long free text on one line is valid: `fmt` reads and writes it.
     write(f"{tmp}/comment.setplay", setplay().replace(":id 1", ":id 1 :comment (" + "x " * (size // 2) + ")", 1))
     r = run(["fmt", "--check", "comment.setplay"], tmp)
     check(r.code in (0, 1) and r.stderr == "", f"fmt --check: exit {r.code}\n{r.stderr[:2000]}")
