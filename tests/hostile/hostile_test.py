@@ -356,6 +356,14 @@ def unreadable(tmp):
     check(r.code == 2 and "cannot write `dir`" in r.stderr and "directory" in r.stderr.lower(), r.stderr)
     # A file the kernel refuses to read (EIO on offset 0).
     expect(run(["lint", "/proc/self/mem"], tmp), 2, "SP0901", None)
+    # An endless stream is read up to the 2 GiB file limit (SP0903); that needs
+    # ~4 GiB on the way (the string doubles), so under the 2 GiB address-space
+    # limit it ends as "out of memory" instead. Either way it ends. Not under
+    # ASan, where there is no memory limit and 4 GiB is too much to ask.
+    if not SANITIZED:
+        r = run(["lint", "/dev/zero"], tmp)
+        check((r.code == 3 and "error: out of memory" in r.stderr) or (r.code == 2 and "[SP0903]" in r.stderr),
+              f"exit {r.code}: {r.stderr[:500]}")
     # Permission denied: tests run as root, for whom mode 000 means nothing;
     # drop to `nobody` when runuser can.
     write(f"{tmp}/secret.setplay", setplay())
