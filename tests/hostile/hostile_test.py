@@ -89,7 +89,7 @@ def run(args, cwd, stdin=None, label=None, timeout=TIMEOUT, memory=MEMORY_LIMIT)
     with open(out_path, "rb") as f:
         stdout = f.read()
     with open(err_path, "rb") as f:
-        stderr = f.read(1 << 20).decode("utf-8", "replace")
+        stderr = f.read(64 << 20).decode("utf-8", "replace")
     os.unlink(out_path)
     os.unlink(err_path)
     code = os.WEXITSTATUS(status) if os.WIFEXITED(status) else None
@@ -231,12 +231,14 @@ def long_line(tmp):
 @case
 def errors_on_one_long_line(tmp):
     # 20,000 bad setplays on one 2 MB line, every error shown: rendering each
-    # must not rescan the line (that was 20,000 x 2 MB: 39 s instead of 16 s).
+    # must not rescan the line (that was 20,000 x 2 MB; 39 s against 16 s
+    # on a loaded machine).
     n = 5_000 if SANITIZED else 20_000
     write(f"{tmp}/line.setplay", "".join(small_setplay(i, role="x").rstrip("\n") + " " for i in range(1, n + 1)))
     r = run(["lint", "--max-errors", "0", "line.setplay"], tmp, label=f"lint: {n} errors on one line")
     expect(r, 1, "SP1004", r"line\.setplay:1:\d+", max_stderr=1 << 30)
-    check(r.stderr.count("[SP1004]") >= min(n, 1000), "not every error was reported")
+    check(r.stderr.count("[SP1004]") == n and r.stderr.endswith(f"\n{n} errors generated\n"),
+          f"{r.stderr.count('[SP1004]')} errors reported; the end of stderr:\n{r.stderr[-500:]}")
 
 
 @case
