@@ -4,9 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace setplay::cli {
@@ -45,6 +48,10 @@ int parse_verb_options(const std::string& verb, const std::string& synopsis, int
 
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths, DiagnosticEngine& diagnostics) {
   std::vector<std::string> files;
+  // Files found in directories, by identity: a symlink to a file that is also
+  // found directly (`alias.setplay -> a.setplay`) would be read twice, and its
+  // setplays reported as duplicates of themselves.
+  std::set<std::pair<dev_t, ino_t>> seen;
   for (const std::string& path : paths) {
     if (path == "-") {
       files.push_back(path);
@@ -68,7 +75,11 @@ std::vector<std::string> expand_paths(const std::vector<std::string>& paths, Dia
     }
     if (ec) diagnostics.report(diag::cannot_read(Location{}, path, ec.message()));
     std::sort(found.begin(), found.end());
-    files.insert(files.end(), found.begin(), found.end());
+    for (std::string& file : found) {
+      struct stat info {};
+      if (::stat(file.c_str(), &info) == 0 && !seen.emplace(info.st_dev, info.st_ino).second) continue;
+      files.push_back(std::move(file));
+    }
   }
   return files;
 }

@@ -38,7 +38,8 @@ int parse_verb_options(const std::string& verb, const std::string& synopsis, int
                        po::options_description& options, po::positional_options_description& positional);
 
 // PATH... -> files: a directory stands for every `*.setplay` below it (sorted;
-// symlinked directories are not followed, so loops cannot happen), `-` for stdin.
+// symlinked directories are not followed, so loops cannot happen; a file reached
+// twice through symlinks is listed once), `-` for stdin.
 // Missing paths are reported (SP0901) and left out.
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths, DiagnosticEngine& diagnostics);
 

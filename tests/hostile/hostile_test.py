@@ -400,10 +400,12 @@ def symlink_loop(tmp):
     os.symlink("..", f"{tmp}/plays/sub/up")
     os.symlink(".", f"{tmp}/plays/self")
     os.symlink("sub", f"{tmp}/plays/sub2")
+    os.symlink("a.setplay", f"{tmp}/plays/alias.setplay")  # the same file again: read once
     r = run(["lint", "--max-errors", "0", "plays"], tmp)
     expect(r, 1, "SP0201", r"plays/a\.setplay:4:27")
     found = re.findall(r"^(\S+\.setplay):\d+:\d+: error", r.stderr, re.M)
     check(sorted(found) == ["plays/a.setplay", "plays/sub/b.setplay"], f"files reported: {found}")
+    check("[SP1011]" not in r.stderr, f"a file was read twice:\n{r.stderr}")
 
 
 # --- cases: nothing lost ------------------------------------------------------
