@@ -13,6 +13,8 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rules_text.cpp
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${rules_md} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding docs/rules.md")
+# The embedded page is one long literal: clang's -Wpedantic flags any over 64 KiB.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/rules_text.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 add_executable(setplaytool main.cpp common.cpp inputs.cpp lint.cpp ir_verb.cpp fmt_verb.cpp convert_verb.cpp json.cpp report.cpp
                explain_verb.cpp ${CMAKE_CURRENT_BINARY_DIR}/rules_text.cpp)
 target_link_libraries(setplaytool PRIVATE setplay_cli_support setplay::frontend setplay::semantic setplay::backends
