@@ -12,6 +12,8 @@ namespace {
 
 class Compare {
  public:
+  explicit Compare(const CompareOptions& o) : options(o) {}
+  CompareOptions options;
   std::optional<std::string> difference;
 
   bool failed() const { return difference.has_value(); }
@@ -79,17 +81,17 @@ class Compare {
   void eq(const std::string& p, const ir::IntegerValue& a, const ir::IntegerValue& b) { eq(p, a.value, b.value); }
   void eq(const std::string& p, const ir::RoleRef& a, const ir::RoleRef& b) {
     eq(p + ".name", a.name, b.name);
-    eq(p + ".bare", a.bare, b.bare);
+    if (options.spelling) eq(p + ".bare", a.bare, b.bare);
   }
   void eq(const std::string& p, const ir::FixedPlayer& a, const ir::FixedPlayer& b) {
     eq(p + ".team", a.team, b.team);
     eq(p + ".number", a.number, b.number);
-    eq(p + ".bare", a.bare, b.bare);
+    if (options.spelling) eq(p + ".bare", a.bare, b.bare);
   }
   void eq(const std::string& p, const ir::PlayerRef& a, const ir::PlayerRef& b) { eq(p, a.value, b.value); }
   void eq(const std::string& p, const ir::PlayerList& a, const ir::PlayerList& b) {
     eq(p, a.items, b.items);
-    eq(p + ".bare_single", a.bare_single, b.bare_single);
+    if (options.spelling) eq(p + ".bare_single", a.bare_single, b.bare_single);
   }
   void eq(const std::string& p, const ir::PtFixed& a, const ir::PtFixed& b) {
     eq(p + ".x", a.x, b.x);
@@ -144,7 +146,7 @@ class Compare {
   }
   void eq(const std::string& p, const ir::ActionList& a, const ir::ActionList& b) {
     eq(p, a.items, b.items);
-    eq(p + ".bare_single", a.bare_single, b.bare_single);
+    if (options.spelling) eq(p + ".bare_single", a.bare_single, b.bare_single);
   }
 
   void eq(const std::string& p, const ir::CondAnd& a, const ir::CondAnd& b) { eq(p, a.operands, b.operands); }
@@ -189,7 +191,7 @@ class Compare {
   }
   void eq(const std::string& p, const ir::DirectiveList& a, const ir::DirectiveList& b) {
     eq(p, a.items, b.items);
-    eq(p + ".bare_single", a.bare_single, b.bare_single);
+    if (options.spelling) eq(p + ".bare_single", a.bare_single, b.bare_single);
   }
   template <typename T>
     requires std::is_same_v<T, ir::Finish> || std::is_same_v<T, ir::Abort>
@@ -243,8 +245,9 @@ class Compare {
 
 }  // namespace
 
-std::optional<std::string> ir_difference(const ir::Playbook& a, const ir::Playbook& b) {
-  Compare c;
+std::optional<std::string> ir_difference(const ir::Playbook& a, const ir::Playbook& b,
+                                         const CompareOptions& options) {
+  Compare c(options);
   c.eq("setplays", a.setplays, b.setplays);
   c.eq("trailing_comments", a.trailing_comments, b.trailing_comments);
   return c.difference;

@@ -10,8 +10,17 @@
 
 namespace setplay::testing {
 
+struct CompareOptions {
+  // Compare how references and lists were spelled (`bare`: a role or player
+  // without its form; `bare_single`: a list without `list`). The canonical
+  // writer always writes the full forms, so comparing a source with its
+  // canonical text needs this off.
+  bool spelling = true;
+};
+
 // Where the first difference is and what it is, e.g.
 // "setplays[0].steps[1].condition: Condition alternative 2 vs 3"; nothing when equal.
-std::optional<std::string> ir_difference(const ir::Playbook& a, const ir::Playbook& b);
+std::optional<std::string> ir_difference(const ir::Playbook& a, const ir::Playbook& b,
+                                         const CompareOptions& options = {});
 
 }  // namespace setplay::testing
