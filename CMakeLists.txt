@@ -37,5 +37,10 @@ endif()
 if(SETPLAY_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# Fuzz targets: libFuzzer executables with SETPLAY_BUILD_FUZZERS (declared in
+# fuzz/CMakeLists.txt, the `fuzz` preset sets it), replay tests with the tests.
+if(SETPLAY_BUILD_TESTS OR SETPLAY_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 include(cmake/install.cmake)

@@ -1,0 +1,12 @@
+// Fuzz target: the XML reader, then the semantic passes and the renderer
+// over whatever it read.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace setplay;
+  fuzz::read_and_check(fuzz::as_text(data, size), InputFormat::xml, "fuzz.xml");
+  return 0;
+}
