@@ -164,6 +164,9 @@ std::uint32_t Parser::close_strict(const Form& form, std::string_view what) {
 }
 
 bool Parser::reopen_after_extra_paren(const Form& list, Items items, SourceRange closing) {
+  // Past the error cap close() unwinds without consuming a `)`: reopening
+  // then would read nothing and close again, for ever (found by fuzzing).
+  if (stopped()) return false;
   if (kind() != TokenKind::lparen || open_.empty() || open_.size() != list.index) return false;
   const OpenForm& owner = open_.back();
   bool keyword_position = owner.items == Items::none && !owner.keys.empty();
