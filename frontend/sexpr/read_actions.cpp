@@ -140,7 +140,10 @@ std::optional<ir::Action> Parser::action() {
     report(diag::missing_alternative(loc(form->head_range), h, ":region", second));
     return std::nullopt;
   }
-  if (!ok) return std::nullopt;
+  // A key written without a value (`(attentionTo :object)`) counts as seen,
+  // but only missing_value was reported and its target is empty (found by
+  // fuzzing: dereferencing it was undefined behaviour).
+  if (!ok || (!r && !players && !object_value)) return std::nullopt;
   if (h == "bto") {
     ir::ActBto bto;
     if (r) {
