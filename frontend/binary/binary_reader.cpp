@@ -6,11 +6,13 @@
 #include "binary_reader.hpp"
 
 #include <charconv>
+#include <optional>
 #include <cstring>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "setplay/diagnostics/utf8.hpp"
 #include "setplay/embedded/crc32.hpp"
 #include "setplay/embedded/format.hpp"
 #include "setplay/frontend/read_binary.hpp"
@@ -21,6 +23,66 @@ namespace setplay::binary {
 namespace {
 
 struct Stop {};  // thrown after the one diagnostic is reported
+
+// What the s-expression syntax can hold (LANGUAGE.md section 1), so that a
+// decoded playbook's canonical text reads back. Nothing else checks strings
+// of the table: a damaged or hand-made file decoded to names like `sp,t` and
+// comments with line breaks or invalid UTF-8 (found by fuzzing).
+bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// A letter or `_`, then letters, digits, `_` or `-`.
+bool is_name(std::string_view s) {
+  if (s.empty() || !is_name_start(s[0])) return false;
+  for (char c : s) {
+    if (!is_name_start(c) && !is_digit(c) && c != '-') return false;
+  }
+  return true;
+}
+
+// Optional sign, digits, optional fraction, optional exponent.
+bool is_number(std::string_view s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    std::size_t from = i;
+    while (i < s.size() && is_digit(s[i])) ++i;
+    return i > from;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  if (!digits()) return false;
+  if (i < s.size() && s[i] == '.' && (++i, !digits())) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == s.size();
+}
+
+// Valid UTF-8 without NUL, as the lexer requires of comments and free text.
+bool is_text(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    std::size_t n = s[i] == '\0' ? 0 : decode_utf8(s, i).length;
+    if (n == 0) return false;
+    i += n;
+  }
+  return true;
+}
+
+// The body of a `;` comment: one line, not ending in CR (the lexer drops it).
+bool is_comment_line(std::string_view s) {
+  return is_text(s) && s.find('\n') == std::string_view::npos && (s.empty() || s.back() != '\r');
+}
+
+// The inside of `:comment (...)`: parentheses balance.
+bool is_free_text(std::string_view s) {
+  std::size_t depth = 0;
+  for (char c : s) {
+    if (c == '(') ++depth;
+    if (c == ')' && depth-- == 0) return false;
+  }
+  return depth == 0 && is_text(s);
+}
 
 // The heads, in the order of the IR's variants, for `dump`.
 constexpr std::string_view kPointNames[] = {"pt :x :y", "pt ball", "pt :player", "ptRel", "+", "parameter"};
@@ -127,6 +189,23 @@ class Decoder {
     const std::size_t start = pos_;
     const std::string& s = string_at(varint(what), start);
     describe(last_field(), quoted(s));
+    return s;
+  }
+  // A string read where the text syntax needs a name (see is_name).
+  const std::string& name(std::string_view what, std::string_view noun) {
+    const std::size_t start = pos_;
+    return checked_name(str(what), start, noun);
+  }
+  const std::string& checked_name(const std::string& s, std::size_t offset, std::string_view noun) {
+    if (!is_name(s)) bad(offset, noun, fmt::format("{} is not a name", quoted(s)));
+    return s;
+  }
+  // A string that must pass `valid`; `why` says what it is not.
+  template <typename Valid>
+  const std::string& text(std::string_view what, std::string_view noun, Valid valid, std::string_view why) {
+    const std::size_t start = pos_;
+    const std::string& s = str(what);
+    if (!valid(s)) bad(start, noun, fmt::format("{} is not {}", quoted(s), why));
     return s;
   }
   static std::string quoted(std::string_view s) {
@@ -250,7 +329,9 @@ class Decoder {
 
   void comments(ir::Comments& out) {
     std::size_t n = count("a comment list");
-    for (std::size_t i = 0; i < n; ++i) out.push_back(str("a comment"));
+    for (std::size_t i = 0; i < n; ++i) {
+      out.push_back(text("a comment", "comment", is_comment_line, "one line of valid UTF-8"));
+    }
   }
 
   // The optional comment prefix; returns the node's own first byte.
@@ -316,10 +397,20 @@ class Decoder {
     if (ec != std::errc{} || end != text.data() + text.size()) bad(start, "number", "it is out of the double range");
     return d;
   }
-  ir::ParamRef param_after(std::uint8_t b, std::size_t start) {
+  // An inline declaration (`(decimal :name d)`) of another type than the
+  // slot holds is a syntax error in the text (found by fuzzing).
+  void check_written_type(const std::optional<ir::ParamType>& written, ir::ParamType slot, std::size_t start) {
+    static constexpr std::string_view kTypes[] = {"integer", "decimal", "point", "region"};
+    if (written && *written != slot) {
+      bad(start, "parameter type", fmt::format("{} where a {} is expected", kTypes[static_cast<int>(*written)],
+                                                kTypes[static_cast<int>(slot)]));
+    }
+  }
+  ir::ParamRef param_after(std::uint8_t b, std::size_t start, ir::ParamType slot) {
     ir::ParamRef p;
     if (b != spb::kNumParam) p.written_type = param_type(b - spb::kNumParamTyped, start);
-    p.name = str("a parameter name");
+    check_written_type(p.written_type, slot, start);
+    p.name = name("a parameter name", "parameter name");
     return p;
   }
   double number() {
@@ -338,7 +429,7 @@ class Decoder {
     std::uint8_t b = byte("a number");
     const std::size_t f = last_field();
     auto d = number_from(b, start);
-    if (!d) return ir::DecimalValue{param_after(b, start), {}};
+    if (!d) return ir::DecimalValue{param_after(b, start, ir::ParamType::decimal), {}};
     describe(f, ir::format_number(*d));
     return ir::DecimalValue{ir::Number{*d, {}}, {}};
   }
@@ -354,7 +445,7 @@ class Decoder {
     } else if (b == spb::kNumInteger) {
       v = unzigzag(varint("an integer"));
     } else if (b >= spb::kNumParam && b < spb::kNumInvalid) {
-      return ir::IntegerValue{param_after(b, start), {}};
+      return ir::IntegerValue{param_after(b, start, ir::ParamType::integer), {}};
     } else {
       bad(start, "integer", fmt::format("0x{:02x} is not an integer encoding", b));
     }
@@ -364,9 +455,9 @@ class Decoder {
   // ------------------------------------------------------------ players
   ir::PlayerRef player_from(std::uint64_t v, std::size_t start, bool declaring) {
     if ((v & 1) == 0) {
-      const std::string& name = string_at(v >> 1, start);
-      describe(last_field(), fmt::format("role {}", quoted(name)));
-      return ir::PlayerRef{ir::RoleRef{name, !declaring, {}}, {}};
+      const std::string& role = checked_name(string_at(v >> 1, start), start, "role name");
+      describe(last_field(), fmt::format("role {}", quoted(role)));
+      return ir::PlayerRef{ir::RoleRef{role, !declaring, {}}, {}};
     }
     std::uint64_t w = v >> 1;
     if ((w & 3) == 3) bad(start, "player", "team 3 does not exist");
@@ -395,7 +486,7 @@ class Decoder {
   ir::ParamRef named_param(std::optional<ir::ParamType> type) {
     ir::ParamRef p;
     p.written_type = type;
-    p.name = str("a parameter name");
+    p.name = name("a parameter name", "parameter name");
     return p;
   }
 
@@ -429,6 +520,7 @@ class Decoder {
       case spb::kPtParam: p.value = named_param(std::nullopt); break;
       default:
         if (t >= spb::kPtParamTyped && t < spb::kPtParamTyped + 4) {
+          check_written_type(static_cast<ir::ParamType>(t - spb::kPtParamTyped), ir::ParamType::point, start);
           p.value = named_param(static_cast<ir::ParamType>(t - spb::kPtParamTyped));
           break;
         }
@@ -449,7 +541,7 @@ class Decoder {
       return r;
     }
     switch (t) {
-      case spb::kRegNamed: r.value = ir::RegNamed{str("a region name"), {}}; break;
+      case spb::kRegNamed: r.value = ir::RegNamed{name("a region name", "region name"), {}}; break;
       case spb::kRegTriang: {
         ir::Triang tr;
         for (auto& p : tr.points) p = point();
@@ -465,6 +557,7 @@ class Decoder {
       case spb::kRegParam: r.value = named_param(std::nullopt); break;
       default:
         if (t >= spb::kRegParamTyped && t < spb::kRegParamTyped + 4) {
+          check_written_type(static_cast<ir::ParamType>(t - spb::kRegParamTyped), ir::ParamType::region, start);
           r.value = named_param(static_cast<ir::ParamType>(t - spb::kRegParamTyped));
         } else if ((t & ~7u) == spb::kRegArc) {
           ir::Arc a;
@@ -687,18 +780,24 @@ class Decoder {
       bad(flags_at, "setplay flags", "a stripped file has no comments or free text");
     }
     if ((flags & spb::kSpComments) != 0) comments(sp.comments);
-    sp.name = stripped_ ? fmt::format("setplay{}", index) : str("a setplay name");
+    sp.name = stripped_ ? fmt::format("setplay{}", index) : name("a setplay name", "setplay name");
     if ((flags & spb::kSpId) != 0) sp.id = ir::Integer{uint("a setplay id"), {}};
     if ((flags & spb::kSpInvertible) != 0) sp.invertible = (flags & spb::kSpInvertibleTrue) != 0;
-    if ((flags & spb::kSpVersion) != 0) sp.version = str("a version");
-    if ((flags & spb::kSpFreeText) != 0) sp.comment = ir::FreeText{str("a `:comment` text"), {}};
+    if ((flags & spb::kSpVersion) != 0) {
+      sp.version = text("a version", "version", [](std::string_view v) { return is_name(v) || is_number(v); },
+                        "a name or a number");
+    }
+    if ((flags & spb::kSpFreeText) != 0) {
+      sp.comment = ir::FreeText{
+          text("a `:comment` text", "`:comment` text", is_free_text, "valid UTF-8 with balanced parentheses"), {}};
+    }
     std::size_t n = count("a parameter list");
     for (std::size_t i = 0; i < n; ++i) {
       ir::Parameter p;
       const std::size_t start = pos_;
       std::uint64_t v = varint_after_comments(p.comments, "a parameter") - 1;
       p.type = param_type(v & 3, start);
-      p.name = string_at(v >> 2, start);
+      p.name = checked_name(string_at(v >> 2, start), start, "parameter name");
       sp.parameters.push_back(std::move(p));
     }
     sp.players = players(true);
