@@ -111,13 +111,14 @@ void run(const std::string& bytes) {
     FileId again_file = again_sources.add("decoded.setplay", text);
     ir::Playbook again = read_sexpr(again_sources, again_file, again_diagnostics);
     // Known gap (docs/fuzzing.md): the decoder does not check the value rules
-    // of the reader (SP02xx: negative times, empty lists, ...), so a made-up
-    // file may decode to a playbook the text reader refuses for those. A
-    // lexical or syntax error (SP00xx, SP01xx) in the text is a finding.
+    // of the reader (SP02xx: negative times, empty lists, ...; SP0112: the
+    // arity of `and`, `or`, `+`), so a made-up file may decode to a playbook
+    // the text reader refuses for those. Any other lexical or syntax error
+    // (SP00xx, SP01xx) in the text is a finding.
     bool value_errors = false;
     for (const Diagnostic& d : again_diagnostics.diagnostics()) {
       if (d.severity != Severity::error) continue;
-      if (d.code() >= "SP0200") {
+      if (d.code() >= "SP0200" || d.kind == DiagnosticKind::wrong_arity) {
         value_errors = true;
         continue;
       }
