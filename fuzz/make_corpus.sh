@@ -16,24 +16,31 @@ tool=$1; src=$2; out=$3; shift 3
 rm -rf "$out"
 mkdir -p "$out/sexpr" "$out/xml" "$out/binary"
 
-n=0
-add() {  # add FILE PREFIX
-  name="$2-$(basename "$1" .setplay)"
-  cp "$1" "$out/sexpr/$name.setplay"
-  # Inputs with errors are still good s-expression seeds; XML and binary
-  # seeds exist only for those the tool converts.
-  "$tool" convert --to xml -o "$out/xml/$name.xml" "$1" >/dev/null 2>&1 || rm -f "$out/xml/$name.xml"
-  "$tool" encode -o "$out/binary/$name.spb" "$1" >/dev/null 2>&1 || rm -f "$out/binary/$name.spb"
-  "$tool" encode --strip -o "$out/binary/$name-strip.spb" "$1" >/dev/null 2>&1 || rm -f "$out/binary/$name-strip.spb"
-  n=$((n + 1))
-}
-
-for f in "$src"/examples/*.setplay; do add "$f" example; done
-for f in "$src"/tests/golden/*.setplay; do add "$f" golden; done
+# One line per source: PATH and the seed's name. The conversions run in
+# parallel (JOBS, default 4): hundreds of small processes.
+list=$out/.sources
+: >"$list"
+for f in "$src"/examples/*.setplay; do echo "$f example-$(basename "$f" .setplay)" >>"$list"; done
+for f in "$src"/tests/golden/*.setplay; do echo "$f golden-$(basename "$f" .setplay)" >>"$list"; done
 for dir in "$@"; do
   [ -d "$dir" ] || continue
-  for f in $(find "$dir" -name '*.setplay' | sort); do add "$f" "extra-$(basename "$(dirname "$f")")"; done
+  find "$dir" -name '*.setplay' | sort | while read -r f; do
+    echo "$f extra-$(basename "$(dirname "$f")")-$(basename "$f" .setplay)" >>"$list"
+  done
 done
+n=$(wc -l <"$list")
+
+# Inputs with errors are still good s-expression seeds; XML and binary seeds
+# exist only for those the tool converts.
+# shellcheck disable=SC2016
+xargs -P "${JOBS:-4}" -n 2 sh -c '
+  tool=$0 out=$1 f=$2 name=$3
+  cp "$f" "$out/sexpr/$name.setplay"
+  "$tool" convert --to xml -o "$out/xml/$name.xml" "$f" >/dev/null 2>&1 || rm -f "$out/xml/$name.xml"
+  "$tool" encode -o "$out/binary/$name.spb" "$f" >/dev/null 2>&1 || rm -f "$out/binary/$name.spb"
+  "$tool" encode --strip -o "$out/binary/$name-strip.spb" "$f" >/dev/null 2>&1 || rm -f "$out/binary/$name-strip.spb"
+' "$tool" "$out" <"$list"
+rm -f "$list"
 
 echo "seed corpus in $out: $n sources;" \
   "$(ls "$out/sexpr" | wc -l) s-expression, $(ls "$out/xml" | wc -l) XML, $(ls "$out/binary" | wc -l) binary seeds"
