@@ -536,6 +536,10 @@ class Decoder {
     std::uint8_t t = byte("a region tag");
     const std::size_t tag_field = last_field();
     ir::Region r;
+    // A bare parameter name where a region stands reads as a region
+    // parameter; the writer never puts an untyped point parameter here, and
+    // its text would not read back as one (found by fuzzing).
+    if (t == spb::kPtParam) bad(start, "region", "an untyped parameter here is a region parameter");
     if (t >= spb::kPtFixed && t < spb::kPtParamTyped + 4) {
       r.value = point_body(t, start);
       return r;
