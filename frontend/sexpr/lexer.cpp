@@ -114,7 +114,10 @@ void Lexer::skip_space_and_comments(Token& token) {
       if (end == std::string_view::npos) end = text_.size();
       check_text_bytes(pos_, end);
       std::string_view body = text_.substr(pos_ + 1, end - pos_ - 1);
-      if (!body.empty() && body.back() == '\r') body.remove_suffix(1);
+      // Every trailing CR goes, not just the one of a CRLF: the writer ends the
+      // line with `\n`, so a CR it kept would be dropped on the next read and
+      // `fmt` would not be idempotent (found by fuzzing).
+      while (!body.empty() && body.back() == '\r') body.remove_suffix(1);
       if (token.comments.empty()) {
         token.first_comment = {static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(end)};
       }

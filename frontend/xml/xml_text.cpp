@@ -92,7 +92,7 @@ std::vector<std::string> decode_comment(std::string_view text) {
   for (;;) {
     std::size_t nl = body.find('\n', begin);
     std::string line = body.substr(begin, nl == std::string::npos ? std::string::npos : nl - begin);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    while (!line.empty() && line.back() == '\r') line.pop_back();  // as the s-expression lexer does
     lines.push_back(std::move(line));
     if (nl == std::string::npos) break;
     begin = nl + 1;
