@@ -2,72 +2,75 @@
 
 #include <iostream>
 
-#include "setplay/backends/binary_writer.hpp"
 #include "setplay/backends/sexpr_writer.hpp"
 #include "setplay/backends/xml_writer.hpp"
 
 namespace setplay::cli {
 
-Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   std::optional<InputFormat> format) {
-  Inputs inputs;
+namespace {
+// Expands PATH... and loads each file in turn, up to the error cap, handing
+// each loaded one to `read(path, file)`. False when a path could not be read.
+template <typename F>
+bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
+                      F read) {
   auto files = expand_paths(paths, diagnostics);
-  inputs.io_failed = diagnostics.has_errors();
-  ReadOptions options;
-  options.format = format;
+  bool ok = !diagnostics.has_errors();
   for (const std::string& path : files) {
     if (diagnostics.limit_reached()) break;
     auto file = load_file(path, sources, diagnostics);
     if (!file) {
-      inputs.io_failed = true;
+      ok = false;
       continue;
     }
+    read(path, *file);
+  }
+  return ok;
+}
+}  // namespace
+
+Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
+                   std::optional<InputFormat> format) {
+  Inputs inputs;
+  inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
     Input in;
     in.path = path;
-    in.file = *file;
-    in.format = format.value_or(detect_format(sources.file(*file).text()));
+    in.file = file;
+    in.format = format.value_or(detect_format(sources.file(file).text()));
+    ReadOptions options;
     options.format = in.format;
-    in.playbook = read_source(sources, *file, diagnostics, options);
+    in.playbook = read_source(sources, file, diagnostics, options);
     inputs.files.push_back(std::move(in));
-  }
+  });
   return inputs;
 }
 
 FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManager& sources,
                               DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings) {
   FormattedInputs inputs;
-  auto files = expand_paths(paths, diagnostics);
-  inputs.io_failed = diagnostics.has_errors();
-  for (const std::string& path : files) {
-    if (diagnostics.limit_reached()) break;
-    auto file = load_file(path, sources, diagnostics);
-    if (!file) {
-      inputs.io_failed = true;
-      continue;
-    }
+  inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
     FormattedInput in;
     in.path = path;
-    in.file = *file;
-    in.format = detect_format(sources.file(*file).text());
+    in.file = file;
+    in.format = detect_format(sources.file(file).text());
     ReadOptions options;
     options.format = in.format;
     ir::Comments trailing;
     if (in.format == InputFormat::xml) {
       XmlStreamWriter out;
-      trailing = read_source_each(sources, *file, diagnostics, [&](ir::Setplay&& sp) {
-        check_xml(sp, *file, writer_findings);
+      trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
+        check_xml(sp, file, writer_findings);
         out.setplay(sp);
       }, options);
       in.text = out.finish(trailing);
     } else if (in.format == InputFormat::sexpr) {
       SexprStreamWriter out;
-      trailing = read_source_each(sources, *file, diagnostics, [&](ir::Setplay&& sp) { out.setplay(sp); }, options);
+      trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) { out.setplay(sp); }, options);
       in.text = out.finish(trailing);
     } else {
-      read_source_each(sources, *file, diagnostics, [](ir::Setplay&&) {}, options);
+      read_source_each(sources, file, diagnostics, [](ir::Setplay&&) {}, options);
     }
     inputs.files.push_back(std::move(in));
-  }
+  });
   return inputs;
 }
 
@@ -81,13 +84,6 @@ int check_common_usage(std::string_view verb, const CommonOptions& common) {
     return kUsageOrIo;
   }
   return -1;
-}
-
-std::optional<std::string> write_as(InputFormat format, const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
-  if (format == InputFormat::sexpr) return write_sexpr(playbook);
-  if (format == InputFormat::binary) return write_binary(playbook, diagnostics);
-  if (!check_xml(playbook, diagnostics)) return std::nullopt;
-  return write_xml(playbook);
 }
 
 }  // namespace setplay::cli

@@ -51,8 +51,4 @@ FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManag
 // returns an exit code, or -1 when all is well.
 int check_common_usage(std::string_view verb, const CommonOptions& common);
 
-// The canonical text of `playbook` in `format`; nothing (with diagnostics
-// reported) when the playbook cannot be written in it.
-std::optional<std::string> write_as(InputFormat format, const ir::Playbook& playbook, DiagnosticEngine& diagnostics);
-
 }  // namespace setplay::cli
