@@ -1,6 +1,7 @@
 // Actions (LANGUAGE.md §6).
 #include <fmt/format.h>
 
+#include "../common/assemble.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -23,16 +24,11 @@ std::optional<ir::Action> Parser::action() {
   const std::string_view h = *head;
 
   // Actions without arguments.
-  if (h == "shoot" || h == "hold" || h == "intercept" || h == "stop" || h == "markGoal" || h == "receiveBall") {
+  if (assemble::is_plain_action(h)) {
     auto form = open(Items::none);
     if (!form) return std::nullopt;
     act.range = form->range(close_strict(*form));
-    if (h == "shoot") act.value = ir::ActShoot{};
-    if (h == "hold") act.value = ir::ActHold{};
-    if (h == "intercept") act.value = ir::ActIntercept{};
-    if (h == "stop") act.value = ir::ActStop{};
-    if (h == "markGoal") act.value = ir::ActMarkGoal{};
-    if (h == "receiveBall") act.value = ir::ActReceiveBall{};
+    act.value = assemble::plain_action(h);
     return act;
   }
   if (h == "seq") {
@@ -54,7 +50,7 @@ std::optional<ir::Action> Parser::action() {
     act.value = std::move(seq);
     return act;
   }
-  if (h == "pos" || h == "oline" || h == "clear" || h == "dribble") {
+  if (assemble::is_region_action(h)) {
     auto form = open(Items::none, kRegionKeys);
     if (!form) return std::nullopt;
     KeywordArgs args(*this, *form, kRegionKeys);
@@ -62,13 +58,10 @@ std::optional<ir::Action> Parser::action() {
     while (args.next()) r = region();
     act.range = form->range(args.finish());
     if (!r) return std::nullopt;
-    if (h == "pos") act.value = ir::ActPos{std::move(*r)};
-    if (h == "oline") act.value = ir::ActOline{std::move(*r)};
-    if (h == "clear") act.value = ir::ActClear{std::move(*r)};
-    if (h == "dribble") act.value = ir::ActDribble{std::move(*r)};
+    act.value = assemble::region_action(h, std::move(*r));
     return act;
   }
-  if (h == "mark" || h == "tackle") {
+  if (assemble::is_players_action(h)) {
     auto form = open(Items::none, kPlayersKeys);
     if (!form) return std::nullopt;
     KeywordArgs args(*this, *form, kPlayersKeys);
@@ -76,11 +69,7 @@ std::optional<ir::Action> Parser::action() {
     while (args.next()) players = player_list(":players");
     act.range = form->range(args.finish());
     if (!players) return std::nullopt;
-    if (h == "mark") {
-      act.value = ir::ActMark{std::move(*players)};
-    } else {
-      act.value = ir::ActTackle{std::move(*players)};
-    }
+    act.value = assemble::players_action(h, std::move(*players));
     return act;
   }
   if (h == "moveToOffSideLine") {
@@ -117,9 +106,8 @@ std::optional<ir::Action> Parser::action() {
     } else if (*key == 1) {
       object_value = object();
       ok = ok && object_value.has_value();
-    } else if (kind() == TokenKind::name &&
-               (tok().text == "normal" || tok().text == "fast" || tok().text == "slow")) {
-      type = tok().text == "normal" ? ir::KickType::normal : tok().text == "fast" ? ir::KickType::fast : ir::KickType::slow;
+    } else if (auto kick = kind() == TokenKind::name ? ir::parse_kick_type(tok().text) : std::nullopt) {
+      type = kick;
       advance();
     } else if (kind() == TokenKind::name || kind() == TokenKind::number) {
       report(diag::unknown_kick_type(loc(tok().range), tok().text));
@@ -141,35 +129,13 @@ std::optional<ir::Action> Parser::action() {
     return std::nullopt;
   }
   // A key written without a value (`(attentionTo :object)`) counts as seen,
-  // but only missing_value was reported and its target is empty (found by
-  // fuzzing: dereferencing it was undefined behaviour).
-  if (!ok || (!r && !players && !object_value)) return std::nullopt;
-  if (h == "bto") {
-    ir::ActBto bto;
-    if (r) {
-      bto.target = std::move(*r);
-    } else {
-      bto.target = std::move(*players);
-    }
-    bto.type = type;
-    act.value = std::move(bto);
-  } else if (h == "markl") {
-    ir::ActMarkLine markl;
-    if (r) {
-      markl.target = std::move(*r);
-    } else {
-      markl.target = std::move(*players);
-    }
-    act.value = std::move(markl);
-  } else {
-    ir::ActAttentionTo att;
-    if (r) {
-      att.target = std::move(*r);
-    } else {
-      att.target = std::move(*object_value);
-    }
-    act.value = std::move(att);
-  }
+  // but only missing_value was reported and there is no target: then
+  // targeted_action gives nothing (found by fuzzing: building from the empty
+  // target was undefined behaviour).
+  if (!ok) return std::nullopt;
+  auto value = assemble::targeted_action(h, std::move(r), std::move(players), std::move(object_value), type);
+  if (!value) return std::nullopt;
+  act.value = std::move(*value);
   return act;
 }
 

@@ -1,8 +1,7 @@
 // Conditions (LANGUAGE.md §8) and play modes (§9).
-#include <limits>
-
 #include <fmt/format.h>
 
+#include "../common/assemble.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -12,22 +11,6 @@ constexpr KeySpec kRegionKeys[] = {{"region", true}};
 constexpr KeySpec kPposKeys[] = {{"players", true}, {"min", false}, {"max", false}, {"region", true}};
 constexpr KeySpec kPlayersKeys[] = {{"players", true}};
 constexpr KeySpec kFromToKeys[] = {{"from", true}, {"to", true}};
-constexpr std::int64_t kMaxCount = std::numeric_limits<std::int32_t>::max();
-
-// Operators people write from other languages.
-std::optional<std::string_view> suggest_comparison(std::string_view op) {
-  struct Alias {
-    std::string_view written, meant;
-  };
-  constexpr Alias kAliases[] = {{"=", "=="}, {"=<", "<="}, {"=>", ">="}, {"<>", "!="}, {"=!", "!="},
-                                {"lt", "<"}, {"le", "<="}, {"eq", "=="}, {"ne", "!="}, {"ge", ">="},
-                                {"gt", ">"}};
-  for (const Alias& a : kAliases) {
-    if (a.written == op) return a.meant;
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::optional<ir::Condition> Parser::condition() {
@@ -38,18 +21,14 @@ std::optional<ir::Condition> Parser::condition() {
   if (!head) return std::nullopt;
   const std::string_view h = *head;
 
-  if (h == "true" || h == "false") {
+  if (assemble::is_constant_condition(h)) {
     auto form = open(Items::none);
     if (!form) return std::nullopt;
     cond.range = form->range(close_strict(*form));
-    if (h == "true") {
-      cond.value = ir::CondTrue{};
-    } else {
-      cond.value = ir::CondFalse{};
-    }
+    cond.value = assemble::constant_condition(h);
     return cond;
   }
-  if (h == "and" || h == "or" || h == "not") {
+  if (assemble::is_logical_condition(h)) {
     auto form = open(Items::condition);
     if (!form) return std::nullopt;
     std::vector<ir::Condition> operands;
@@ -68,13 +47,7 @@ std::optional<ir::Condition> Parser::condition() {
       return std::nullopt;
     }
     if (!ok) return std::nullopt;
-    if (h == "and") {
-      cond.value = ir::CondAnd{std::move(operands)};
-    } else if (h == "or") {
-      cond.value = ir::CondOr{std::move(operands)};
-    } else {
-      cond.value = ir::CondNot{std::move(operands.front())};
-    }
+    cond.value = assemble::logical_condition(h, std::move(operands));
     return cond;
   }
   if (h == "playm") {
@@ -103,7 +76,7 @@ std::optional<ir::Condition> Parser::condition() {
     cond.value = ir::CondPlayMode{*mode, mode_range};
     return cond;
   }
-  if (h == "time" || h == "our_goals" || h == "opp_goals" || h == "goal_diff") {
+  if (assemble::is_comparison_condition(h)) {
     auto form = open(Items::none);
     if (!form) return std::nullopt;
     ir::Comparison cmp;
@@ -114,8 +87,8 @@ std::optional<ir::Condition> Parser::condition() {
         cmp.op = *op;
         advance();
         if (more(*form)) {
-          std::int64_t min = h == "goal_diff" ? -kMaxCount : 0;
-          auto value = integer(fmt::format("the `{}` value", h), min, kMaxCount);
+          auto value =
+              integer(fmt::format("the `{}` value", h), assemble::comparison_minimum(h), assemble::kMaxCount);
           if (value) {
             cmp.value = *value;
             ok = true;
@@ -125,7 +98,7 @@ std::optional<ir::Condition> Parser::condition() {
         }
       } else {
         auto d = diag::unknown_comparison(loc(tok().range), tok().text);
-        if (auto near = suggest_comparison(tok().text)) {
+        if (auto near = ir::suggest_compare_op(tok().text)) {
           d.message += fmt::format("; did you mean `{}`?", *near);
           d.fix(loc(tok().range), std::string(*near));
         }
@@ -144,15 +117,7 @@ std::optional<ir::Condition> Parser::condition() {
     }
     cond.range = form->range(close_strict(*form));
     if (!ok) return std::nullopt;
-    if (h == "time") {
-      cond.value = ir::CondTime{cmp};
-    } else if (h == "our_goals") {
-      cond.value = ir::CondOurGoals{cmp};
-    } else if (h == "opp_goals") {
-      cond.value = ir::CondOppGoals{cmp};
-    } else {
-      cond.value = ir::CondGoalDiff{cmp};
-    }
+    cond.value = assemble::comparison_condition(h, cmp);
     return cond;
   }
   if (h == "bpos") {
@@ -194,7 +159,7 @@ std::optional<ir::Condition> Parser::condition() {
     cond.value = std::move(ppos);
     return cond;
   }
-  if (h == "bowner" || h == "canShoot" || h == "nearOffsideLine") {
+  if (assemble::is_players_condition(h)) {
     auto form = open(Items::none, kPlayersKeys);
     if (!form) return std::nullopt;
     KeywordArgs args(*this, *form, kPlayersKeys);
@@ -202,13 +167,7 @@ std::optional<ir::Condition> Parser::condition() {
     while (args.next()) players = player_list(":players");
     cond.range = form->range(args.finish());
     if (!players) return std::nullopt;
-    if (h == "bowner") {
-      cond.value = ir::CondBallOwner{std::move(*players)};
-    } else if (h == "canShoot") {
-      cond.value = ir::CondCanShoot{std::move(*players)};
-    } else {
-      cond.value = ir::CondNearOffsideLine{std::move(*players)};
-    }
+    cond.value = assemble::players_condition(h, std::move(*players));
     return cond;
   }
   // canPassPl / canPassReg

@@ -1,4 +1,5 @@
 // Actions (LANGUAGE.md §6).
+#include "../common/assemble.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -25,14 +26,9 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
   }
   act.range = range(e);
 
-  if (h == "shoot" || h == "hold" || h == "intercept" || h == "stop" || h == "markGoal" || h == "receiveBall") {
+  if (assemble::is_plain_action(h)) {
     if (!no_arguments(e)) return std::nullopt;
-    if (h == "shoot") act.value = ir::ActShoot{};
-    if (h == "hold") act.value = ir::ActHold{};
-    if (h == "intercept") act.value = ir::ActIntercept{};
-    if (h == "stop") act.value = ir::ActStop{};
-    if (h == "markGoal") act.value = ir::ActMarkGoal{};
-    if (h == "receiveBall") act.value = ir::ActReceiveBall{};
+    act.value = assemble::plain_action(h);
     return act;
   }
   if (h == "seq") {
@@ -53,27 +49,20 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
     act.value = std::move(seq);
     return act;
   }
-  if (h == "pos" || h == "oline" || h == "clear" || h == "dribble") {
+  if (assemble::is_region_action(h)) {
     XmlArgs args(*this, e, kRegionKeys);
     std::optional<ir::Region> r;
     while (args.next()) r = region_in(args.element());
     if (!args.finish() || !r) return std::nullopt;
-    if (h == "pos") act.value = ir::ActPos{std::move(*r)};
-    if (h == "oline") act.value = ir::ActOline{std::move(*r)};
-    if (h == "clear") act.value = ir::ActClear{std::move(*r)};
-    if (h == "dribble") act.value = ir::ActDribble{std::move(*r)};
+    act.value = assemble::region_action(h, std::move(*r));
     return act;
   }
-  if (h == "mark" || h == "tackle") {
+  if (assemble::is_players_action(h)) {
     XmlArgs args(*this, e, kPlayersKeys);
     std::optional<ir::PlayerList> players;
     while (args.next()) players = player_list(args.element());
     if (!args.finish() || !players) return std::nullopt;
-    if (h == "mark") {
-      act.value = ir::ActMark{std::move(*players)};
-    } else {
-      act.value = ir::ActTackle{std::move(*players)};
-    }
+    act.value = assemble::players_action(h, std::move(*players));
     return act;
   }
   if (h == "moveToOffSideLine") {
@@ -110,9 +99,8 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
       ok = ok && object_value.has_value();
     } else {
       std::string_view t = trim_xml_space(args.attribute()->Value());
-      if (t == "normal" || t == "fast" || t == "slow") {
-        type = t == "normal" ? ir::KickType::normal : t == "fast" ? ir::KickType::fast : ir::KickType::slow;
-      } else {
+      type = ir::parse_kick_type(t);
+      if (!type) {
         report(diag::unknown_kick_type(loc_value(e, args.attribute()), t));
         ok = false;
       }
@@ -130,32 +118,9 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
     return std::nullopt;
   }
   if (!ok) return std::nullopt;
-  if (h == "bto") {
-    ir::ActBto bto;
-    if (r) {
-      bto.target = std::move(*r);
-    } else {
-      bto.target = std::move(*players);
-    }
-    bto.type = type;
-    act.value = std::move(bto);
-  } else if (h == "markl") {
-    ir::ActMarkLine markl;
-    if (r) {
-      markl.target = std::move(*r);
-    } else {
-      markl.target = std::move(*players);
-    }
-    act.value = std::move(markl);
-  } else {
-    ir::ActAttentionTo att;
-    if (r) {
-      att.target = std::move(*r);
-    } else {
-      att.target = std::move(*object_value);
-    }
-    act.value = std::move(att);
-  }
+  auto value = assemble::targeted_action(h, std::move(r), std::move(players), std::move(object_value), type);
+  if (!value) return std::nullopt;
+  act.value = std::move(*value);
   return act;
 }
 

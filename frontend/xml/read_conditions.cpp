@@ -1,6 +1,5 @@
 // Conditions (LANGUAGE.md §8) and play modes (§9).
-#include <limits>
-
+#include "../common/assemble.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -15,7 +14,22 @@ constexpr XKey kPlayersKeys[] = {{"players", KeyAs::element, true}};
 constexpr XKey kFromToKeys[] = {{"from", KeyAs::element, true}, {"to", KeyAs::element, true}};
 constexpr XKey kPlaymKeys[] = {{"mode", KeyAs::attribute, true}};
 constexpr XKey kComparisonKeys[] = {{"op", KeyAs::attribute, true}, {"value", KeyAs::attribute, true}};
-constexpr std::int64_t kMaxCount = std::numeric_limits<std::int32_t>::max();
+
+// A fix-it replaces attribute text, where `<` must be a character reference
+// (and `>` is written as one, as the XML writer does).
+std::string as_attribute_text(std::string_view op) {
+  std::string out;
+  for (char c : op) {
+    if (c == '<') {
+      out += "&lt;";
+    } else if (c == '>') {
+      out += "&gt;";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 }  // namespace
 
 std::optional<ir::Condition> Reader::condition_in(const XMLElement* holder) {
@@ -38,16 +52,12 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
   }
   cond.range = range(e);
 
-  if (h == "true" || h == "false") {
+  if (assemble::is_constant_condition(h)) {
     if (!no_arguments(e)) return std::nullopt;
-    if (h == "true") {
-      cond.value = ir::CondTrue{};
-    } else {
-      cond.value = ir::CondFalse{};
-    }
+    cond.value = assemble::constant_condition(h);
     return cond;
   }
-  if (h == "and" || h == "or" || h == "not") {
+  if (assemble::is_logical_condition(h)) {
     no_attributes(e);
     std::vector<ir::Condition> operands;
     bool ok = true;
@@ -65,13 +75,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
       return std::nullopt;
     }
     if (!ok) return std::nullopt;
-    if (h == "and") {
-      cond.value = ir::CondAnd{std::move(operands)};
-    } else if (h == "or") {
-      cond.value = ir::CondOr{std::move(operands)};
-    } else {
-      cond.value = ir::CondNot{std::move(operands.front())};
-    }
+    cond.value = assemble::logical_condition(h, std::move(operands));
     return cond;
   }
   if (h == "playm") {
@@ -96,7 +100,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     cond.value = ir::CondPlayMode{*mode, mode_range};
     return cond;
   }
-  if (h == "time" || h == "our_goals" || h == "opp_goals" || h == "goal_diff") {
+  if (assemble::is_comparison_condition(h)) {
     XmlArgs args(*this, e, kComparisonKeys);
     ir::Comparison cmp;
     bool ok = true;
@@ -108,12 +112,17 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
         if (auto op = ir::parse_compare_op(text)) {
           cmp.op = *op;
         } else {
-          report(diag::unknown_comparison(loc_value(e, a), text));
+          auto d = diag::unknown_comparison(loc_value(e, a), text);
+          if (auto near = ir::suggest_compare_op(text)) {
+            d.message += fmt::format("; did you mean `{}`?", *near);
+            d.fix(loc_value(e, a), as_attribute_text(*near));
+          }
+          report(std::move(d));
           ok = false;
         }
       } else {
-        std::int64_t min = h == "goal_diff" ? -kMaxCount : 0;
-        auto value = integer(e, a, fmt::format("the `<{}>` value", h), min, kMaxCount);
+        auto value = integer(e, a, fmt::format("the `<{}>` value", h), assemble::comparison_minimum(h),
+                             assemble::kMaxCount);
         if (value) {
           cmp.value = *value;
         } else {
@@ -122,15 +131,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
       }
     }
     if (!args.finish() || !ok) return std::nullopt;
-    if (h == "time") {
-      cond.value = ir::CondTime{cmp};
-    } else if (h == "our_goals") {
-      cond.value = ir::CondOurGoals{cmp};
-    } else if (h == "opp_goals") {
-      cond.value = ir::CondOppGoals{cmp};
-    } else {
-      cond.value = ir::CondGoalDiff{cmp};
-    }
+    cond.value = assemble::comparison_condition(h, cmp);
     return cond;
   }
   if (h == "bpos") {
@@ -172,18 +173,12 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     cond.value = std::move(ppos);
     return cond;
   }
-  if (h == "bowner" || h == "canShoot" || h == "nearOffsideLine") {
+  if (assemble::is_players_condition(h)) {
     XmlArgs args(*this, e, kPlayersKeys);
     std::optional<ir::PlayerList> players;
     while (args.next()) players = player_list(args.element());
     if (!args.finish() || !players) return std::nullopt;
-    if (h == "bowner") {
-      cond.value = ir::CondBallOwner{std::move(*players)};
-    } else if (h == "canShoot") {
-      cond.value = ir::CondCanShoot{std::move(*players)};
-    } else {
-      cond.value = ir::CondNearOffsideLine{std::move(*players)};
-    }
+    cond.value = assemble::players_condition(h, std::move(*players));
     return cond;
   }
   // canPassPl / canPassReg

@@ -366,6 +366,9 @@ std::string_view name(ParamType type);   // "integer", "decimal", "ptVar", "regV
 std::string_view name(Team team);        // "our", "opp", "any"
 std::string_view name(KickType type);    // "normal", "fast", "slow"
 std::string_view name(CompareOp op);     // "<", "<=", ...
+std::optional<KickType> parse_kick_type(std::string_view text);
 std::optional<CompareOp> parse_compare_op(std::string_view text);
+// The operator meant by one from another language (`=` -> `==`, `ge` -> `>=`).
+std::optional<std::string_view> suggest_compare_op(std::string_view text);
 
 }  // namespace setplay::ir

@@ -1,0 +1,106 @@
+#include "assemble.hpp"
+
+#include <utility>
+
+namespace setplay::assemble {
+
+bool is_plain_action(std::string_view h) {
+  return h == "shoot" || h == "hold" || h == "intercept" || h == "stop" || h == "markGoal" || h == "receiveBall";
+}
+
+ActionValue plain_action(std::string_view h) {
+  if (h == "shoot") return ir::ActShoot{};
+  if (h == "hold") return ir::ActHold{};
+  if (h == "intercept") return ir::ActIntercept{};
+  if (h == "stop") return ir::ActStop{};
+  if (h == "markGoal") return ir::ActMarkGoal{};
+  return ir::ActReceiveBall{};
+}
+
+bool is_region_action(std::string_view h) { return h == "pos" || h == "oline" || h == "clear" || h == "dribble"; }
+
+ActionValue region_action(std::string_view h, ir::Region r) {
+  if (h == "pos") return ir::ActPos{std::move(r)};
+  if (h == "oline") return ir::ActOline{std::move(r)};
+  if (h == "clear") return ir::ActClear{std::move(r)};
+  return ir::ActDribble{std::move(r)};
+}
+
+bool is_players_action(std::string_view h) { return h == "mark" || h == "tackle"; }
+
+ActionValue players_action(std::string_view h, ir::PlayerList players) {
+  if (h == "mark") return ir::ActMark{std::move(players)};
+  return ir::ActTackle{std::move(players)};
+}
+
+std::optional<ActionValue> targeted_action(std::string_view h, std::optional<ir::Region> r,
+                                           std::optional<ir::PlayerList> players, std::optional<ir::Object> object,
+                                           std::optional<ir::KickType> type) {
+  if (h == "attentionTo") {
+    ir::ActAttentionTo att;
+    if (r) {
+      att.target = std::move(*r);
+    } else if (object) {
+      att.target = std::move(*object);
+    } else {
+      return std::nullopt;
+    }
+    return att;
+  }
+  if (!r && !players) return std::nullopt;
+  if (h == "bto") {
+    ir::ActBto bto;
+    if (r) {
+      bto.target = std::move(*r);
+    } else {
+      bto.target = std::move(*players);
+    }
+    bto.type = type;
+    return bto;
+  }
+  ir::ActMarkLine markl;
+  if (r) {
+    markl.target = std::move(*r);
+  } else {
+    markl.target = std::move(*players);
+  }
+  return markl;
+}
+
+bool is_constant_condition(std::string_view h) { return h == "true" || h == "false"; }
+
+ConditionValue constant_condition(std::string_view h) {
+  if (h == "true") return ir::CondTrue{};
+  return ir::CondFalse{};
+}
+
+bool is_logical_condition(std::string_view h) { return h == "and" || h == "or" || h == "not"; }
+
+ConditionValue logical_condition(std::string_view h, std::vector<ir::Condition> operands) {
+  if (h == "and") return ir::CondAnd{std::move(operands)};
+  if (h == "or") return ir::CondOr{std::move(operands)};
+  return ir::CondNot{std::move(operands.front())};
+}
+
+bool is_comparison_condition(std::string_view h) {
+  return h == "time" || h == "our_goals" || h == "opp_goals" || h == "goal_diff";
+}
+
+ConditionValue comparison_condition(std::string_view h, ir::Comparison cmp) {
+  if (h == "time") return ir::CondTime{cmp};
+  if (h == "our_goals") return ir::CondOurGoals{cmp};
+  if (h == "opp_goals") return ir::CondOppGoals{cmp};
+  return ir::CondGoalDiff{cmp};
+}
+
+std::int64_t comparison_minimum(std::string_view h) { return h == "goal_diff" ? -kMaxCount : 0; }
+
+bool is_players_condition(std::string_view h) { return h == "bowner" || h == "canShoot" || h == "nearOffsideLine"; }
+
+ConditionValue players_condition(std::string_view h, ir::PlayerList players) {
+  if (h == "bowner") return ir::CondBallOwner{std::move(players)};
+  if (h == "canShoot") return ir::CondCanShoot{std::move(players)};
+  return ir::CondNearOffsideLine{std::move(players)};
+}
+
+}  // namespace setplay::assemble
