@@ -2,6 +2,7 @@
 
 #include "setplay/frontend/read_binary.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -56,22 +57,31 @@ ir::Comments read_source_each(const SourceManager& sources, FileId file, Diagnos
 }
 
 namespace {
-// Reads a whole stream; false (with errno set) on a read error.
-bool slurp(std::FILE* in, std::string& out) {
+enum class Slurped { all, too_large, read_error };
+
+// Reads the rest of a stream, up to kMaxFileSize bytes; read_error leaves
+// errno set. Past the limit one byte is read to know that more follows, but
+// not kept: appending it would double the string from 2 to 4 GiB (an
+// endless stream such as /dev/zero would need that much to be refused).
+Slurped slurp(std::FILE* in, std::string& out) {
   char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, in)) > 0) {
+  while (out.size() < kMaxFileSize) {
+    const std::size_t n = std::fread(buffer, 1, std::min(sizeof buffer, kMaxFileSize - out.size()), in);
+    if (n == 0) return std::ferror(in) == 0 ? Slurped::all : Slurped::read_error;
     out.append(buffer, n);
-    if (out.size() > kMaxFileSize) return true;
   }
-  return std::ferror(in) == 0;
+  char more = 0;
+  if (std::fread(&more, 1, 1, in) == 1) return Slurped::too_large;
+  return std::ferror(in) == 0 ? Slurped::all : Slurped::read_error;
 }
 }  // namespace
 
 std::optional<FileId> load_file(const std::string& path, SourceManager& sources, DiagnosticEngine& diagnostics) {
   std::string text;
+  Slurped slurped = Slurped::all;
   if (path == "-") {
-    if (!slurp(stdin, text)) {
+    slurped = slurp(stdin, text);
+    if (slurped == Slurped::read_error) {
       diagnostics.report(diag::cannot_read(Location{}, "<stdin>", std::strerror(errno)));
       return std::nullopt;
     }
@@ -116,13 +126,14 @@ std::optional<FileId> load_file(const std::string& path, SourceManager& sources,
       text.resize(static_cast<std::size_t>(info.st_size));
       text.resize(std::fread(text.data(), 1, text.size(), in.get()));
     }
-    if (!slurp(in.get(), text)) {
+    slurped = slurp(in.get(), text);
+    if (slurped == Slurped::read_error) {
       // EISDIR arrives here: fopen succeeds on a directory, fread fails.
       diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(errno)));
       return std::nullopt;
     }
   }
-  if (text.size() > kMaxFileSize) {
+  if (slurped == Slurped::too_large) {
     diagnostics.report(diag::file_too_large(Location{}, path == "-" ? "<stdin>" : path, kMaxFileSize));
     return std::nullopt;
   }

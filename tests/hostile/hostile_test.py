@@ -358,14 +358,14 @@ def unreadable(tmp):
     check(r.code == 2 and "cannot write `dir`" in r.stderr and "directory" in r.stderr.lower(), r.stderr)
     # A file the kernel refuses to read (EIO on offset 0).
     expect(run(["lint", "/proc/self/mem"], tmp), 2, "SP0901", None)
-    # An endless stream is read up to the 2 GiB file limit (SP0903); that needs
-    # ~4 GiB on the way (the string doubles), so under the 2 GiB address-space
-    # limit it ends as "out of memory" instead. Either way it ends. Not under
-    # ASan, where there is no memory limit and 4 GiB is too much to ask.
+    # An endless stream is read up to the 2 GiB file limit and refused (SP0903).
+    # The 2 GiB it holds then (3 GiB of address space while the string last
+    # doubles) do not fit the usual limit, so this case gets 4 GiB. Not under
+    # ASan, where there is no memory limit and its shadow doubles the cost.
     if not SANITIZED:
-        r = run(["lint", "/dev/zero"], tmp)
-        check((r.code == 3 and "error: out of memory" in r.stderr) or (r.code == 2 and "[SP0903]" in r.stderr),
-              f"exit {r.code}: {r.stderr[:500]}")
+        r = run(["lint", "/dev/zero"], tmp, memory=4 << 30)
+        expect(r, 2, "SP0903", r"setplaytool")
+        check("`/dev/zero` is larger than the 2147483648 byte limit" in r.stderr, r.stderr[:500])
     # Permission denied: tests run as root, for whom mode 000 means nothing;
     # drop to `nobody` when runuser can.
     write(f"{tmp}/secret.setplay", setplay())
