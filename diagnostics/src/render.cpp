@@ -1,6 +1,7 @@
 #include "setplay/diagnostics/render.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -52,6 +53,11 @@ struct Cells {
 
 Cells to_cells(std::string_view line, std::uint32_t from, std::uint32_t to) {
   Cells cells;
+  // At most kMaxShown cells: one allocation each instead of one per doubling
+  // (every diagnostic renders a snippet, and under ASan each allocation counts).
+  const std::size_t shown = std::min<std::size_t>(to, line.size()) - std::min<std::size_t>(from, line.size());
+  cells.text.reserve(shown);
+  cells.byte_of_cell.reserve(shown);
   for (std::size_t i = from; i < to && i < line.size();) {
     auto c = static_cast<unsigned char>(line[i]);
     cells.byte_of_cell.push_back(static_cast<std::uint32_t>(i));
@@ -97,9 +103,10 @@ void append_snippet(std::string& out, const SourceFile& file, SourceRange range,
   std::string gutter = fmt::format("{:>5} | ", begin.line);
   std::string blank(gutter.size() - 2, ' ');
   blank += "| ";
-  out += fmt::format("{}{}{}{}\n", gutter, prefix, cells.text, suffix);
+  fmt::format_to(std::back_inserter(out), "{}{}{}{}\n", gutter, prefix, cells.text, suffix);
 
   std::string marks(prefix.size(), ' ');
+  marks.reserve(prefix.size() + cells.byte_of_cell.size() + 1);
   bool caret_done = false;
   for (std::size_t k = 0; k < cells.byte_of_cell.size(); ++k) {
     std::uint32_t b = cells.byte_of_cell[k];
@@ -114,23 +121,23 @@ void append_snippet(std::string& out, const SourceFile& file, SourceRange range,
     // The range starts at the end of the line (e.g. an insertion point).
     marks += '^';
   }
-  out += fmt::format("{}{}{}{}\n", blank, style(kGreen), marks, style(kReset));
+  fmt::format_to(std::back_inserter(out), "{}{}{}{}\n", blank, style(kGreen), marks, style(kReset));
   if (replacement != nullptr) {
     std::string pad;
     for (char m : marks) {
       if (m == '^' || m == '~') break;
       pad += m == '\t' ? '\t' : ' ';
     }
-    out += fmt::format("{}{}{}{}{}\n", blank, pad, style(kGreen), *replacement, style(kReset));
+    fmt::format_to(std::back_inserter(out), "{}{}{}{}{}\n", blank, pad, style(kGreen), *replacement, style(kReset));
   }
 }
 
 void append_header(std::string& out, const Location& at, const SourceManager& sources,
                    Severity severity, std::string_view message, std::string_view code, Style style) {
   std::string where = at.file == kNoFile ? std::string("setplaytool") : format_location(at, sources);
-  out += fmt::format("{}{}:{} {}{}:{} {}", style(kBold), where, style(kReset), style(severity_color(severity)),
-                     name(severity), style(kReset), message);
-  if (!code.empty()) out += fmt::format(" [{}]", code);
+  fmt::format_to(std::back_inserter(out), "{}{}:{} {}{}:{} {}", style(kBold), where, style(kReset),
+                 style(severity_color(severity)), name(severity), style(kReset), message);
+  if (!code.empty()) fmt::format_to(std::back_inserter(out), " [{}]", code);
   out += '\n';
 }
 
@@ -158,6 +165,8 @@ std::string format_location(const Location& at, const SourceManager& sources) {
 std::string render(const Diagnostic& d, const SourceManager& sources, const RenderOptions& options) {
   Style style{options.color};
   std::string out;
+  // A header, a source line and a caret line of at most kMaxShown cells each.
+  out.reserve(d.message.size() + 3 * kMaxShown + 64);
   append_header(out, d.location, sources, d.severity, d.message, d.code(), style);
 
   // A fix-it on the diagnostic's own line is shown under its caret.
@@ -171,8 +180,8 @@ std::string render(const Diagnostic& d, const SourceManager& sources, const Rend
     if (d.location.precision == Precision::column) {
       append_snippet(out, file, d.location.range, inline_fix ? &inline_fix->replacement : nullptr, style);
     } else {
-      out += fmt::format("{:>5} | {}\n", file.line_column(d.location.range.begin).line,
-                         to_cells(file.line_text(file.line_column(d.location.range.begin).line), 0, kMaxShown).text);
+      const std::uint32_t line = file.line_column(d.location.range.begin).line;
+      fmt::format_to(std::back_inserter(out), "{:>5} | {}\n", line, to_cells(file.line_text(line), 0, kMaxShown).text);
     }
   }
   for (const Note& n : d.notes) {
