@@ -4,6 +4,7 @@ find_package(tinyxml2 9 REQUIRED GLOBAL)
 add_library(setplay_frontend
   src/read.cpp
   common/assemble.cpp
+  common/lexical.cpp
   xml/prescan.cpp
   xml/xml_text.cpp
   xml/reader.cpp

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "../common/lexical.hpp"
 #include "setplay/diagnostics/utf8.hpp"
 #include "setplay/embedded/crc32.hpp"
 #include "setplay/embedded/format.hpp"
@@ -27,39 +28,9 @@ struct Stop {};  // thrown after the one diagnostic is reported
 // What the s-expression syntax can hold (LANGUAGE.md section 1), so that a
 // decoded playbook's canonical text reads back. Nothing else checks strings
 // of the table: a damaged or hand-made file decoded to names like `sp,t` and
-// comments with line breaks or invalid UTF-8 (found by fuzzing).
-bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-
-// A letter or `_`, then letters, digits, `_` or `-`.
-bool is_name(std::string_view s) {
-  if (s.empty() || !is_name_start(s[0])) return false;
-  for (char c : s) {
-    if (!is_name_start(c) && !is_digit(c) && c != '-') return false;
-  }
-  return true;
-}
-
-// Optional sign, digits, optional fraction, optional exponent.
-bool is_number(std::string_view s) {
-  std::size_t i = 0;
-  auto digits = [&] {
-    std::size_t from = i;
-    while (i < s.size() && is_digit(s[i])) ++i;
-    return i > from;
-  };
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  if (!digits()) return false;
-  if (i < s.size() && s[i] == '.' && (++i, !digits())) return false;
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (!digits()) return false;
-  }
-  return i == s.size();
-}
-
-// Valid UTF-8 without NUL, as the lexer requires of comments and free text.
+// comments with line breaks or invalid UTF-8 (found by fuzzing). Names and
+// numbers follow frontend/common/lexical.hpp; free text must be valid UTF-8
+// without NUL, as the lexer requires of comments.
 bool is_text(std::string_view s) {
   for (std::size_t i = 0; i < s.size();) {
     std::size_t n = s[i] == '\0' ? 0 : decode_utf8(s, i).length;
@@ -191,13 +162,13 @@ class Decoder {
     describe(last_field(), quoted(s));
     return s;
   }
-  // A string read where the text syntax needs a name (see is_name).
+  // A string read where the text syntax needs a name (see lexical::is_setplay_name).
   const std::string& name(std::string_view what, std::string_view noun) {
     const std::size_t start = pos_;
     return checked_name(str(what), start, noun);
   }
   const std::string& checked_name(const std::string& s, std::size_t offset, std::string_view noun) {
-    if (!is_name(s)) bad(offset, noun, fmt::format("{} is not a name", quoted(s)));
+    if (!lexical::is_setplay_name(s)) bad(offset, noun, fmt::format("{} is not a name", quoted(s)));
     return s;
   }
   // A string that must pass `valid`; `why` says what it is not.
@@ -788,7 +759,7 @@ class Decoder {
     if ((flags & spb::kSpId) != 0) sp.id = ir::Integer{uint("a setplay id"), {}};
     if ((flags & spb::kSpInvertible) != 0) sp.invertible = (flags & spb::kSpInvertibleTrue) != 0;
     if ((flags & spb::kSpVersion) != 0) {
-      sp.version = text("a version", "version", [](std::string_view v) { return is_name(v) || is_number(v); },
+      sp.version = text("a version", "version", [](std::string_view v) { return lexical::is_setplay_name(v) || lexical::is_setplay_number(v); },
                         "a name or a number");
     }
     if ((flags & spb::kSpFreeText) != 0) {

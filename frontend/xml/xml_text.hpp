@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../common/lexical.hpp"
 #include "setplay/diagnostics/utf8.hpp"
 
 namespace setplay::xml {
@@ -24,9 +25,9 @@ std::string_view trim_xml_space(std::string_view s);
 // For messages: without surrounding white space, at most 40 characters.
 std::string shorten(std::string_view text);
 
-// LANGUAGE.md §1.
-bool is_setplay_name(std::string_view s);
-bool is_setplay_number(std::string_view s);
+// LANGUAGE.md §1: one definition for every reader of whole strings.
+using lexical::is_setplay_name;
+using lexical::is_setplay_number;
 // Starts like a number (a digit, or a sign and a digit): worth "malformed number".
 bool looks_numeric(std::string_view s);
 

@@ -1,0 +1,15 @@
+// The lexical rules of Setplay values (LANGUAGE.md §1), for readers that get
+// whole strings rather than a character stream: the XML reader (attribute and
+// element text) and the binary decoder (its string table).
+#pragma once
+
+#include <string_view>
+
+namespace setplay::lexical {
+
+// A letter or `_`, then letters, digits, `_` or `-`.
+bool is_setplay_name(std::string_view s);
+// Optional sign, digits, optional fraction, optional exponent.
+bool is_setplay_number(std::string_view s);
+
+}  // namespace setplay::lexical
