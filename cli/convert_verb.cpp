@@ -108,7 +108,10 @@ int run_convert(int argc, char** argv) {
   } else if (*target == InputFormat::binary) {
     auto bytes = write_binary(book, diagnostics, BinaryWriteOptions{strip});
     printer.flush(diagnostics, sources);
-    if (!bytes) return kInputErrors;
+    if (!bytes) {
+      printer.summary(diagnostics);
+      return kInputErrors;
+    }
     text = std::move(*bytes);
   } else {
     text = *target == InputFormat::xml ? write_xml(book) : write_sexpr(book);

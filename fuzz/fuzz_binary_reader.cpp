@@ -1,8 +1,8 @@
 // Fuzz target: the binary decoder (then the semantic passes and the renderer)
 // and the header-only embedded reader on the same bytes. When both accept a
 // file they must agree on how many setplays it holds; when the decoder
-// accepts one, its canonical text must read back to the same IR (but for the
-// value rules the decoder does not check, see below).
+// accepts one, its canonical text must read back, without an error, to the
+// same IR.
 //
 // Almost every mutation breaks the CRC-32 at the end of the file, which both
 // readers check before anything else. So each input runs twice: as given, and
@@ -110,23 +110,15 @@ void run(const std::string& bytes) {
     DiagnosticEngine again_diagnostics;
     FileId again_file = again_sources.add("decoded.setplay", text);
     ir::Playbook again = read_sexpr(again_sources, again_file, again_diagnostics);
-    // Known gap (docs/fuzzing.md): the decoder does not check the value rules
-    // of the reader (SP02xx: negative times, empty lists, ...; SP0112: the
-    // arity of `and`, `or`, `+`), so a made-up file may decode to a playbook
-    // the text reader refuses for those. Any other lexical or syntax error
-    // (SP00xx, SP01xx) in the text is a finding.
-    bool value_errors = false;
+    // The decoder checks the readers' value rules too (SP0406), so any error
+    // reading the text back is a finding.
     for (const Diagnostic& d : again_diagnostics.diagnostics()) {
       if (d.severity != Severity::error) continue;
-      if (d.code() >= "SP0200" || d.kind == DiagnosticKind::wrong_arity) {
-        value_errors = true;
-        continue;
-      }
       std::string shown = text;
       for (const Diagnostic& e : again_diagnostics.diagnostics()) shown += render(e, again_sources);
       fuzz::invariant_failed("the text of a decoded binary does not read back", shown);
     }
-    if (auto d = testing::ir_difference(decoded, again); d && !value_errors) {
+    if (auto d = testing::ir_difference(decoded, again)) {
       fuzz::invariant_failed("decoded binary -> text -> IR: " + *d, text);
     }
   }

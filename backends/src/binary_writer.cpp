@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <unordered_map>
 
 #include "overload.hpp"
@@ -123,8 +122,11 @@ class Encoder {
     out += content;
   }
 
+  // Reported by the writing pass only; the counting pass sees the same
+  // problem first and must not swallow it.
   void fail(std::string what, std::string why) {
-    if (!failed_ && !counting_) diagnostics_.report(diag::binary_unencodable(Location{}, what, why));
+    if (counting_) return;
+    if (!failed_) diagnostics_.report(diag::binary_unencodable(Location{}, what, why));
     failed_ = true;
   }
 
@@ -180,11 +182,10 @@ class Encoder {
   }
 
   void number(Bytes& out, double v) {
+    // No reader produces NaN or an infinity (the text has no spelling for
+    // them), so a file holding one could not be decoded or written as text.
     if (!std::isfinite(v)) {
-      out += static_cast<char>(spb::kNumIeee);
-      std::uint64_t bits;
-      std::memcpy(&bits, &v, sizeof bits);
-      for (int i = 0; i < 8; ++i) out += static_cast<char>((bits >> (8 * i)) & 0xFF);
+      fail("a number", "NaN and infinities are not Setplay numbers");
       return;
     }
     if (v == std::floor(v) && std::fabs(v) < 9007199254740992.0) return integer(out, static_cast<std::int64_t>(v));

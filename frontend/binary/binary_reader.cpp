@@ -3,16 +3,23 @@
 // every read bounds-checked against the innermost enclosing size (file,
 // section, setplay, step). The first problem is reported at its byte offset
 // and ends decoding: a damaged binary gives nothing.
+//
+// Besides the structure it checks what the text readers check of values
+// (frontend/common/value_limits.hpp: ranges, non-negative times, finite
+// numbers, non-empty lists, operands of `seq`, `and`, `or`), so that every
+// playbook it accepts has a text that reads back to the same IR.
 #include "binary_reader.hpp"
 
 #include <charconv>
-#include <optional>
+#include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "../common/lexical.hpp"
+#include "../common/value_limits.hpp"
 #include "setplay/diagnostics/utf8.hpp"
 #include "setplay/embedded/crc32.hpp"
 #include "setplay/embedded/format.hpp"
@@ -150,11 +157,21 @@ class Decoder {
     if (n > end_ - pos_) stop(diag::binary_truncated(at(start), fmt::format("{} ({} announced)", what, n)));
     return static_cast<std::size_t>(n);
   }
-  std::int64_t uint(std::string_view what) {
+  // An id: 0..limits::kMaxId, as the text readers allow.
+  std::int64_t id(std::string_view what) {
     const std::size_t start = pos_;
     std::uint64_t v = varint(what);
-    if (v > static_cast<std::uint64_t>(INT64_MAX)) bad(start, what, "it exceeds the 63-bit range");
+    if (v > static_cast<std::uint64_t>(limits::kMaxId)) {
+      bad(start, label(what), fmt::format("{} is not in 0..{}", v, limits::kMaxId));
+    }
     return static_cast<std::int64_t>(v);
+  }
+  // The size of a list the text syntax cannot write empty.
+  std::size_t nonempty_count(std::string_view what) {
+    const std::size_t start = pos_;
+    std::size_t n = count(what);
+    if (n == 0) bad(start, label(what), "it is empty");
+    return n;
   }
   const std::string& str(std::string_view what) {
     const std::size_t start = pos_;
@@ -349,7 +366,8 @@ class Decoder {
         for (int i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(raw_byte("a double")) << (8 * i);
         double d;
         std::memcpy(&d, &bits, sizeof d);
-        return d;
+        if (!std::isfinite(d)) bad(start, "number", fmt::format("{} is not a Setplay number", d));
+        return d == 0 ? 0.0 : d;  // no negative zero in the IR
       }
       default:
         if (b >= spb::kNumInvalid) stop(diag::binary_bad_tag(at(start), "number", b));
@@ -393,7 +411,13 @@ class Decoder {
     describe(f, ir::format_number(*d));
     return *d;
   }
-  ir::Number plain_number() { return ir::Number{number(), {}}; }
+  // `:waitTime`, `:abortTime`: not negative.
+  ir::Number time(std::string_view what) {
+    const std::size_t start = pos_;
+    double d = number();
+    if (d < 0) bad(start, what, fmt::format("{} is negative", ir::format_number(d)));
+    return ir::Number{d, {}};
+  }
 
   ir::DecimalValue decimal_value() {
     const std::size_t start = pos_;
@@ -404,7 +428,8 @@ class Decoder {
     describe(f, ir::format_number(*d));
     return ir::DecimalValue{ir::Number{*d, {}}, {}};
   }
-  ir::IntegerValue integer_value() {
+  // `ppos :min`/`:max`: a count of players or an integer parameter.
+  ir::IntegerValue player_count(std::string_view what) {
     const std::size_t start = pos_;
     std::uint8_t b = byte("an integer");
     std::int64_t v = 0;
@@ -420,6 +445,7 @@ class Decoder {
     } else {
       bad(start, "integer", fmt::format("0x{:02x} is not an integer encoding", b));
     }
+    if (v < 0 || v > limits::kMaxPlayerCount) bad(start, what, fmt::format("{} is not in 0..{}", v, limits::kMaxPlayerCount));
     return ir::IntegerValue{ir::Integer{v, {}}, {}};
   }
 
@@ -433,6 +459,9 @@ class Decoder {
     std::uint64_t w = v >> 1;
     if ((w & 3) == 3) bad(start, "player", "team 3 does not exist");
     auto team = static_cast<ir::Team>(w & 3);
+    if ((w >> 2) > static_cast<std::uint64_t>(limits::kMaxJersey)) {
+      bad(start, "player", fmt::format("number {} is not in 0..{}", w >> 2, limits::kMaxJersey));
+    }
     describe(last_field(), fmt::format("player {} {}", ir::name(team), w >> 2));
     return ir::PlayerRef{ir::FixedPlayer{team, static_cast<std::int64_t>(w >> 2), false, {}}, {}};
   }
@@ -448,6 +477,7 @@ class Decoder {
       l.items.push_back(player_from(v >> 1, start, declaring));
       return l;
     }
+    if ((v >> 1) == 0) bad(start, "player list", "it is empty");
     if ((v >> 1) > end_ - pos_) stop(diag::binary_truncated(at(start), "a player list"));
     for (std::uint64_t i = 0; i < v >> 1; ++i) l.items.push_back(player(declaring));
     return l;
@@ -598,7 +628,7 @@ class Decoder {
       case spb::kActMoveToOffside: a.value = ir::ActMoveToOffsideLine{decimal_value()}; break;
       case spb::kActSeq: {
         ir::ActSeq seq;
-        std::size_t n = count("a `seq` action");
+        std::size_t n = nonempty_count("a `seq` action");
         for (std::size_t i = 0; i < n; ++i) seq.actions.push_back(action());
         a.value = std::move(seq);
         break;
@@ -627,8 +657,16 @@ class Decoder {
     if (t >= spb::kCondCompare && t < spb::kCondCompare + spb::kCompareSubjects * spb::kCompareOps) {
       ir::Comparison cmp;
       cmp.op = static_cast<ir::CompareOp>((t - spb::kCondCompare) % spb::kCompareOps);
+      const std::size_t value_at = pos_;
       cmp.value.value = unzigzag(varint("a comparison value"));
-      switch ((t - spb::kCondCompare) / spb::kCompareOps) {
+      const unsigned subject = (t - spb::kCondCompare) / spb::kCompareOps;
+      static constexpr std::string_view kSubjects[] = {"time", "our_goals", "opp_goals", "goal_diff"};
+      const std::int64_t min = limits::comparison_minimum(kSubjects[subject]);
+      if (cmp.value.value < min || cmp.value.value > limits::kMaxCount) {
+        bad(value_at, fmt::format("`{}` value", kSubjects[subject]),
+            fmt::format("{} is not in {}..{}", cmp.value.value, min, limits::kMaxCount));
+      }
+      switch (subject) {
         case 0: c.value = ir::CondTime{cmp}; break;
         case 1: c.value = ir::CondOurGoals{cmp}; break;
         case 2: c.value = ir::CondOppGoals{cmp}; break;
@@ -639,15 +677,15 @@ class Decoder {
     if ((t & ~3u) == spb::kCondPlayerPos) {
       ir::CondPlayerPos ppos;
       ppos.players = players();
-      if ((t & 1) != 0) ppos.min = integer_value();
-      if ((t & 2) != 0) ppos.max = integer_value();
+      if ((t & 1) != 0) ppos.min = player_count("`ppos :min`");
+      if ((t & 2) != 0) ppos.max = player_count("`ppos :max`");
       ppos.region = region();
       c.value = std::move(ppos);
       return c;
     }
     auto operands = [&] {
       std::vector<ir::Condition> cs;
-      std::size_t n = count("a condition list");
+      std::size_t n = nonempty_count("an `and`/`or` condition");
       for (std::size_t i = 0; i < n; ++i) cs.push_back(condition());
       return cs;
     };
@@ -683,6 +721,7 @@ class Decoder {
     std::uint64_t v = varint_after_comments(d.comments, "a directive head") - 1;
     d.negated = (v & spb::kDirDont) != 0;
     describe(last_field(), fmt::format("{}, {} action(s)", d.negated ? "dont" : "do", v >> 1));
+    if ((v >> 1) == 0) bad(start, "directive", "its action list is empty");
     if ((v >> 1) > end_ - pos_) stop(diag::binary_truncated(at(start), "a directive's actions"));
     d.players = players();
     for (std::uint64_t i = 0; i < v >> 1; ++i) d.actions.items.push_back(action());
@@ -701,7 +740,7 @@ class Decoder {
                                        dirs != 0 ? fmt::format(", {} directive(s)", dirs - 1) : ""));
     if (dirs > end_ - pos_ + 1) stop(diag::binary_truncated(at(start), "a transition's directives"));
     ir::Integer next;
-    if (kind == spb::kTransNext) next.value = uint("a `nextStep` id");
+    if (kind == spb::kTransNext) next.value = id("a `nextStep` id");
     std::optional<ir::Condition> c;
     std::optional<ir::DirectiveList> ds;
     if ((t & spb::kTransHasCondition) != 0) c = condition();
@@ -725,10 +764,10 @@ class Decoder {
       if (stripped_) bad(pos_ - 1, "step flags", "a stripped file has no comments");
       comments(s.comments);
     }
-    s.id.value = uint("a step id");
-    if ((flags & spb::kStepWait) != 0) s.wait_time = plain_number();
-    if ((flags & spb::kStepAbort) != 0) s.abort_time = plain_number();
-    std::size_t n = count("a participant list");
+    s.id.value = id("a step id");
+    if ((flags & spb::kStepWait) != 0) s.wait_time = time("`:waitTime`");
+    if ((flags & spb::kStepAbort) != 0) s.abort_time = time("`:abortTime`");
+    std::size_t n = nonempty_count("a participant list");
     for (std::size_t i = 0; i < n; ++i) {
       ir::Participation p;
       const std::size_t start = pos_;
@@ -756,7 +795,7 @@ class Decoder {
     }
     if ((flags & spb::kSpComments) != 0) comments(sp.comments);
     sp.name = stripped_ ? fmt::format("setplay{}", index) : name("a setplay name", "setplay name");
-    if ((flags & spb::kSpId) != 0) sp.id = ir::Integer{uint("a setplay id"), {}};
+    if ((flags & spb::kSpId) != 0) sp.id = ir::Integer{id("a setplay id"), {}};
     if ((flags & spb::kSpInvertible) != 0) sp.invertible = (flags & spb::kSpInvertibleTrue) != 0;
     if ((flags & spb::kSpVersion) != 0) {
       sp.version = text("a version", "version", [](std::string_view v) { return lexical::is_setplay_name(v) || lexical::is_setplay_number(v); },
@@ -777,7 +816,7 @@ class Decoder {
     }
     sp.players = players(true);
     if ((flags & spb::kSpAbortCond) != 0) sp.abort_condition = condition();
-    n = count("a step list");
+    n = nonempty_count("a step list");
     for (std::size_t i = 0; i < n; ++i) sized("a step", [&] { sp.steps.push_back(step()); });
     return sp;
   }

@@ -93,8 +93,6 @@ ConditionValue comparison_condition(std::string_view h, ir::Comparison cmp) {
   return ir::CondGoalDiff{cmp};
 }
 
-std::int64_t comparison_minimum(std::string_view h) { return h == "goal_diff" ? -kMaxCount : 0; }
-
 bool is_players_condition(std::string_view h) { return h == "bowner" || h == "canShoot" || h == "nearOffsideLine"; }
 
 ConditionValue players_condition(std::string_view h, ir::PlayerList players) {

@@ -4,8 +4,6 @@
 // once, here.
 #pragma once
 
-#include <cstdint>
-#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -41,9 +39,6 @@ ConditionValue logical_condition(std::string_view head, std::vector<ir::Conditio
 // time, our_goals, opp_goals, goal_diff.
 bool is_comparison_condition(std::string_view head);
 ConditionValue comparison_condition(std::string_view head, ir::Comparison comparison);
-// The smallest value a comparison of `head` may hold (goal_diff may be negative).
-std::int64_t comparison_minimum(std::string_view head);
-inline constexpr std::int64_t kMaxCount = std::numeric_limits<std::int32_t>::max();
 // bowner, canShoot, nearOffsideLine: one player list.
 bool is_players_condition(std::string_view head);
 ConditionValue players_condition(std::string_view head, ir::PlayerList players);

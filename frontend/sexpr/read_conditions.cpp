@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "../common/assemble.hpp"
+#include "../common/value_limits.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -88,7 +89,7 @@ std::optional<ir::Condition> Parser::condition() {
         advance();
         if (more(*form)) {
           auto value =
-              integer(fmt::format("the `{}` value", h), assemble::comparison_minimum(h), assemble::kMaxCount);
+              integer(fmt::format("the `{}` value", h), limits::comparison_minimum(h), limits::kMaxCount);
           if (value) {
             cmp.value = *value;
             ok = true;

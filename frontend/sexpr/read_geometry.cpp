@@ -1,6 +1,7 @@
 // Values, points, regions and attention objects (LANGUAGE.md §3, §6, §7).
 #include <fmt/format.h>
 
+#include "../common/value_limits.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -51,7 +52,7 @@ std::optional<ir::DecimalValue> Parser::decimal(std::string_view what) {
 std::optional<ir::IntegerValue> Parser::integer_value(std::string_view what) {
   SourceRange start = tok().range;
   if (kind() == TokenKind::number) {
-    auto n = integer(what, 0, 11);
+    auto n = integer(what, 0, limits::kMaxPlayerCount);
     if (!n) return std::nullopt;
     return ir::IntegerValue{*n, start};
   }

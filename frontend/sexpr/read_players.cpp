@@ -1,4 +1,5 @@
 // Player references and lists (LANGUAGE.md §4).
+#include "../common/value_limits.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -6,7 +7,6 @@ namespace setplay::sexpr {
 namespace {
 constexpr KeySpec kPlayerRoleKeys[] = {{"roleName", true}};
 constexpr KeySpec kPlayerKeys[] = {{"team", true}, {"number", true}};
-constexpr std::int64_t kMaxJersey = 11;
 }  // namespace
 
 std::optional<ir::PlayerRef> Parser::player_ref(bool in_players_list) {
@@ -18,7 +18,7 @@ std::optional<ir::PlayerRef> Parser::player_ref(bool in_players_list) {
     return ir::PlayerRef{std::move(role), start};
   }
   if (kind() == TokenKind::number) {
-    auto n = integer("a player number", 0, kMaxJersey);
+    auto n = integer("a player number", 0, limits::kMaxJersey);
     if (!n) return std::nullopt;
     return ir::PlayerRef{ir::FixedPlayer{ir::Team::our, n->value, true, start}, start};
   }
@@ -54,7 +54,7 @@ std::optional<ir::PlayerRef> Parser::player_ref(bool in_players_list) {
         ok = false;
       }
     } else {
-      number = integer("a player number", 0, kMaxJersey);
+      number = integer("a player number", 0, limits::kMaxJersey);
       if (number && kind() == TokenKind::rparen && tok().range.begin > number->range.end) {
         note_spelling(ir::SpellingNote::Kind::space_before_paren, {number->range.end, tok().range.begin});
       }

@@ -1,6 +1,5 @@
 // (setplay ...) and its parameter declarations (LANGUAGE.md §3).
-#include <limits>
-
+#include "../common/value_limits.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -12,7 +11,6 @@ constexpr KeySpec kSetplayKeys[] = {
     {"players", true},     {"abortCond", false}, {"steps", true},
 };
 constexpr KeySpec kParameterKeys[] = {{"name", true}};
-constexpr std::int64_t kMaxId = std::numeric_limits<std::int32_t>::max();
 
 std::optional<ir::ParamType> param_type(std::string_view head) {
   if (head == "integer") return ir::ParamType::integer;
@@ -63,7 +61,7 @@ std::optional<ir::Setplay> Parser::setplay() {
         if (auto n = name_value("`:name`")) sp.name = *n;
         break;
       case 1:
-        sp.id = integer("the setplay `:id`", 0, kMaxId);
+        sp.id = integer("the setplay `:id`", 0, limits::kMaxId);
         break;
       case 2:
         sp.invertible_range = tok().range;

@@ -1,6 +1,5 @@
 // Steps, participants, transitions and directives (LANGUAGE.md §5).
-#include <limits>
-
+#include "../common/value_limits.hpp"
 #include "parser.hpp"
 
 namespace setplay::sexpr {
@@ -12,7 +11,6 @@ constexpr KeySpec kStepKeys[] = {{"id", true},         {"waitTime", false},    {
 constexpr KeySpec kNextStepKeys[] = {{"id", true}, {"condition", false}, {"directives", false}};
 constexpr KeySpec kEndKeys[] = {{"condition", false}, {"directives", false}};
 constexpr KeySpec kDirectiveKeys[] = {{"players", true}, {"actions", true}};
-constexpr std::int64_t kMaxId = std::numeric_limits<std::int32_t>::max();
 }  // namespace
 
 std::optional<ir::Directive> Parser::directive() {
@@ -74,7 +72,7 @@ std::optional<ir::Transition> Parser::transition() {
   while (auto key = args.next()) {
     std::string_view name = keys[*key].name;
     if (name == "id") {
-      target = integer("a step id", 0, kMaxId);
+      target = integer("a step id", 0, limits::kMaxId);
       ok = ok && target.has_value();
     } else if (name == "condition") {
       cond = condition();
@@ -148,7 +146,7 @@ std::optional<ir::Step> Parser::step() {
   while (auto key = args.next()) {
     switch (*key) {
       case 0:
-        if (auto id = integer("a step id", 0, kMaxId)) s.id = *id;
+        if (auto id = integer("a step id", 0, limits::kMaxId)) s.id = *id;
         break;
       case 1:
         s.wait_time = number("`:waitTime`", true);

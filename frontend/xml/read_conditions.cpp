@@ -1,5 +1,6 @@
 // Conditions (LANGUAGE.md §8) and play modes (§9).
 #include "../common/assemble.hpp"
+#include "../common/value_limits.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -121,8 +122,8 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
           ok = false;
         }
       } else {
-        auto value = integer(e, a, fmt::format("the `<{}>` value", h), assemble::comparison_minimum(h),
-                             assemble::kMaxCount);
+        auto value = integer(e, a, fmt::format("the `<{}>` value", h), limits::comparison_minimum(h),
+                             limits::kMaxCount);
         if (value) {
           cmp.value = *value;
         } else {

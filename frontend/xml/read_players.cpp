@@ -1,4 +1,5 @@
 // Player references and lists (LANGUAGE.md §4).
+#include "../common/value_limits.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -6,7 +7,6 @@ namespace setplay::xml {
 namespace {
 constexpr XKey kRoleKeys[] = {{"roleName", KeyAs::attribute, true}};
 constexpr XKey kPlayerKeys[] = {{"team", KeyAs::attribute, true}, {"number", KeyAs::attribute, true}};
-constexpr std::int64_t kMaxJersey = 11;
 }  // namespace
 
 // `declaring`: inside `<players>` of a setplay, where the s-expression form
@@ -40,7 +40,7 @@ std::optional<ir::PlayerRef> Reader::player_ref(const XMLElement* e, bool declar
         ok = false;
       }
     } else {
-      number = integer(e, args.attribute(), "a player number", 0, kMaxJersey);
+      number = integer(e, args.attribute(), "a player number", 0, limits::kMaxJersey);
     }
   }
   if (!args.finish() || !ok || !team || !number) return std::nullopt;

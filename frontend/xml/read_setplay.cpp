@@ -1,6 +1,5 @@
 // `<setplay>` and its parameter declarations (LANGUAGE.md §3).
-#include <limits>
-
+#include "../common/value_limits.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -12,7 +11,6 @@ constexpr XKey kSetplayKeys[] = {
     {"players", KeyAs::element, true},    {"abortCond", KeyAs::element, false},  {"steps", KeyAs::element, true},
 };
 constexpr XKey kParameterKeys[] = {{"name", KeyAs::attribute, true}};
-constexpr std::int64_t kMaxId = std::numeric_limits<std::int32_t>::max();
 
 std::optional<ir::ParamType> param_type(std::string_view head) {
   if (head == "integer") return ir::ParamType::integer;
@@ -75,7 +73,7 @@ std::optional<ir::Setplay> Reader::setplay(const XMLElement* e) {
         if (auto n = name_value(e, a, "`name`")) sp.name = *n;
         break;
       case 1:
-        sp.id = integer(e, a, "the setplay `id`", 0, kMaxId);
+        sp.id = integer(e, a, "the setplay `id`", 0, limits::kMaxId);
         break;
       case 2: {
         std::string_view text = trim_xml_space(a->Value());

@@ -1,6 +1,5 @@
 // Steps, participants, transitions and directives (LANGUAGE.md §5).
-#include <limits>
-
+#include "../common/value_limits.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -14,7 +13,6 @@ constexpr XKey kNextStepKeys[] = {
     {"id", KeyAs::attribute, true}, {"condition", KeyAs::element, false}, {"directives", KeyAs::element, false}};
 constexpr XKey kEndKeys[] = {{"condition", KeyAs::element, false}, {"directives", KeyAs::element, false}};
 constexpr XKey kDirectiveKeys[] = {{"players", KeyAs::element, true}, {"actions", KeyAs::element, true}};
-constexpr std::int64_t kMaxId = std::numeric_limits<std::int32_t>::max();
 }  // namespace
 
 std::optional<ir::Directive> Reader::directive(const XMLElement* e) {
@@ -68,7 +66,7 @@ std::optional<ir::Transition> Reader::transition(const XMLElement* e) {
   while (auto key = args.next()) {
     std::string_view name = keys[*key].name;
     if (name == "id") {
-      target = integer(e, args.attribute(), "a step id", 0, kMaxId);
+      target = integer(e, args.attribute(), "a step id", 0, limits::kMaxId);
       ok = ok && target.has_value();
     } else if (name == "condition") {
       cond = condition_in(args.element());
@@ -153,7 +151,7 @@ std::optional<ir::Step> Reader::step(const XMLElement* e) {
     const XMLElement* holder = args.element();
     switch (*key) {
       case 0:
-        if (auto id = integer(e, a, "a step id", 0, kMaxId)) s.id = *id;
+        if (auto id = integer(e, a, "a step id", 0, limits::kMaxId)) s.id = *id;
         break;
       case 1:
         s.wait_time = number(e, a, "`waitTime`", true);

@@ -2,6 +2,7 @@
 // keywords that take a number, a bare parameter name or an inline parameter.
 #include <charconv>
 
+#include "../common/value_limits.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -117,7 +118,7 @@ std::optional<ir::DecimalValue> Reader::decimal(const XMLElement* e, const XMLAt
 std::optional<ir::IntegerValue> Reader::integer_value(const XMLElement* e, const XMLAttribute* a,
                                                       const XMLElement* holder, std::string_view what) {
   if (a != nullptr) {
-    return number_or_name<ir::IntegerValue>(*this, e, a, [&] { return integer(e, a, what, 0, 11); });
+    return number_or_name<ir::IntegerValue>(*this, e, a, [&] { return integer(e, a, what, 0, limits::kMaxPlayerCount); });
   }
   std::optional<ir::IntegerValue> out;
   one(holder, [&](const XMLElement* v) {

@@ -32,7 +32,8 @@ inline constexpr std::uint8_t kCommented = 0;
 //   0xE8..0xEF: the integer 60 + ((B - 0xE8) << 8 | next byte), i.e. 60 .. 2107;
 //   0xF0: an integer, zigzag varint;  0xF1: tenths, zigzag varint m, value m / 10;
 //   0xF2: zigzag varint m, zigzag varint e, value m * 10^e (the canonical digits);
-//   0xF3: an IEEE 754 double, 8 bytes little-endian (only for inf and NaN);
+//   0xF3: an IEEE 754 double, 8 bytes little-endian, reserved for inf and NaN,
+//         which no Setplay value is: never written, refused by both readers;
 //   0xF4: a bare parameter name, STR;  0xF5..0xF8: an inline parameter
 //   `(integer|decimal|ptVar|regVar :name N)`, STR.  0xF9..0xFF: invalid.
 inline constexpr std::uint8_t kNumSmallLimit = 0xE8;

@@ -171,7 +171,7 @@ inline Number number(Cursor& c) {
     if (e < -400 || e > 400) c.fail(Error::bad_value, c.pos());
     n.exponent = static_cast<std::int32_t>(e);
   } else if (b == spb::kNumIeee) {
-    c.skip(8);  // inf or NaN: not for robots
+    c.fail(Error::bad_value, c.pos() - 1);  // inf or NaN: no Setplay value is one
   } else if (b < spb::kNumInvalid) {
     n.is_param = true;
     n.param = c.index();
