@@ -13,6 +13,7 @@
 #include "roundtrip_support.hpp"
 #include "setplay/backends/binary_writer.hpp"
 #include "setplay/backends/sexpr_writer.hpp"
+#include "setplay/embedded/reader.hpp"
 #include "setplay/frontend/read_binary.hpp"
 
 using namespace setplay;
@@ -143,4 +144,22 @@ TEST_CASE("the encoder refuses NaN and infinities", "[binary][values]") {
     CHECK(engine.diagnostics()[0].message ==
           "cannot encode a number in the binary format: NaN and infinities are not Setplay numbers");
   }
+}
+
+TEST_CASE("both readers refuse a NaN in the file", "[binary][values][embedded]") {
+  // One setplay whose participant stands at (pt :x NaN :y 7): tag F3 at 0x1f.
+  const std::uint8_t nan_file[] = {
+      0x89, 0x53, 0x50, 0x42, 0x01, 0x00, 0x00, 0x24, 0x01, 0x05, 0x02, 0x01, 0x61, 0x01, 0x74, 0x02,
+      0x1b, 0x01, 0x19, 0x00, 0x01, 0x00, 0x01, 0x01, 0x13, 0x01, 0x00, 0x76, 0x01, 0x02, 0x01, 0xf3,
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xf8, 0x7f, 0x7e, 0x00, 0x01, 0x02, 0x42, 0x12, 0x8f, 0xbd};
+  std::string bytes(reinterpret_cast<const char*>(nan_file), sizeof nan_file);
+  std::vector<Diagnostic> ds = decode_diagnostics(bytes);
+  REQUIRE(ds.size() == 1);
+  CHECK(ds[0].message == "invalid number: nan is not a Setplay number");
+  CHECK(ds[0].location.range.begin == 0x1f);
+
+  embedded::Playbook pb;
+  CHECK(!pb.open(nan_file, sizeof nan_file));
+  CHECK(pb.error().error == embedded::Error::bad_value);
+  CHECK(pb.error().offset == 0x1f);
 }
