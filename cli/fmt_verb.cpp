@@ -62,7 +62,11 @@ int run_fmt(int argc, char** argv) {
     return kInputErrors;
   }
 
+  // A file that cannot be written (full disk, read-only directory) stays as
+  // it was and is reported; the other files are still rewritten, as each
+  // replacement is atomic and independent of the others.
   bool differs = false;
+  bool write_failed = false;
   for (const FormattedInput& in : inputs.files) {
     std::string_view original = sources.file(in.file).text();
     if (check) {
@@ -73,13 +77,14 @@ int run_fmt(int argc, char** argv) {
       if (original == in.text) continue;  // an unchanged file keeps its time stamp
       if (auto error = write_file_atomically(in.path, in.text)) {
         std::cerr << "setplaytool fmt: error: " << *error << '\n';
-        return kUsageOrIo;
+        write_failed = true;
       }
     } else {
       std::cout << in.text;
     }
   }
   std::cout.flush();
+  if (write_failed) return kUsageOrIo;
   return differs ? kInputErrors : kOk;
 }
 

@@ -528,6 +528,17 @@ def read_only_directory(tmp):
         check(r.code == 2 and "Read-only file system" in r.stderr, r.stderr)
         check(read(f"{ro}/x.setplay") == ugly.encode() and read(f"{ro}/out.xml") == b"old content\n", "changed")
         check(listing(ro) == ["out.xml", "x.setplay"], listing(ro))
+        # In a batch the unwritable file is reported and kept; the files
+        # around it are still rewritten (each replacement is atomic).
+        write(f"{tmp}/a.setplay", ugly)
+        write(f"{tmp}/c.setplay", ugly)
+        r = run(["fmt", "-i", "a.setplay", "ro/x.setplay", "c.setplay"], tmp)
+        check(r.code == 2 and r.stderr.count("cannot write") == 1 and "cannot write `ro/x.setplay`" in r.stderr,
+              r.stderr)
+        check(read(f"{ro}/x.setplay") == ugly.encode(), "ro/x.setplay changed")
+        canonical = run(["fmt", "ro/x.setplay"], tmp).stdout
+        check(canonical != ugly.encode() and read(f"{tmp}/a.setplay") == canonical
+              and read(f"{tmp}/c.setplay") == canonical, "a.setplay and c.setplay not rewritten")
     finally:
         subprocess.run(["umount", ro])
 
