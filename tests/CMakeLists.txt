@@ -64,7 +64,7 @@ set_tests_properties(drawing/end-to-end drawing/chromium PROPERTIES SKIP_RETURN_
 
 # --- hostile inputs and "nothing lost" (docs/hardening.md): one test per case --
 # Under ASan the address-space limit is left out (ASan reserves terabytes of it).
-set(hostile_cases sexpr_deep_nesting xml_deep_nesting long_line errors_on_one_long_line huge_number million_setplays many_steps
+set(hostile_cases sexpr_deep_nesting xml_deep_nesting long_line errors_on_one_long_line huge_number million_setplays many_steps many_roles
     nul_and_invalid_utf8 billion_laughs unreadable symlink_loop
     batch_with_one_bad_file full_device full_disk read_only_directory)
 set(hostile_flags --build-type "${CMAKE_BUILD_TYPE}")

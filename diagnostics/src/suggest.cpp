@@ -39,11 +39,12 @@ std::optional<std::string_view> nearest(std::string_view word,
   for (auto candidate : candidates) {
     if (iequal(word, candidate)) return candidate;
   }
+  if (word.size() > kMaxSuggestedLength || candidates.size() > kMaxSuggestionCandidates) return std::nullopt;
   std::optional<std::string_view> best;
   std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
   for (auto candidate : candidates) {
-    // The length difference bounds the distance from below: a word far longer
-    // than every candidate (a 100 MB keyword) costs no O(n * m) comparison.
+    // The length difference bounds the distance from below: most candidates
+    // cost no O(n * m) comparison.
     std::size_t gap = word.size() > candidate.size() ? word.size() - candidate.size() : candidate.size() - word.size();
     if (gap >= best_distance) continue;
     std::size_t d = edit_distance(word, candidate);

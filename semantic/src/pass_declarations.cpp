@@ -56,8 +56,11 @@ bool fits(ir::ParamType type, ParamSlot slot) {
   return false;
 }
 
+// Declared names are the user's: beyond nearest()'s candidate bound there is
+// no suggestion, and the names are not even copied.
 template <typename Map>
 std::optional<std::string_view> nearest_key(std::string_view word, const Map& map) {
+  if (map.size() > kMaxSuggestionCandidates) return std::nullopt;
   std::vector<std::string_view> names;
   for (const auto& [name, _] : map) names.push_back(name);
   return nearest(word, names);

@@ -3,6 +3,7 @@
 // position or a directive somewhere, and step 0's condition needs no binding.
 #include <map>
 #include <string>
+#include <vector>
 
 #include "context.hpp"
 #include "walk.hpp"
@@ -10,13 +11,6 @@
 namespace setplay::sema {
 
 namespace {
-
-bool takes_part(const ir::Step& step, const ir::PlayerRef& who) {
-  for (const auto& p : step.participants) {
-    if (same_player(p.player, who)) return true;
-  }
-  return false;
-}
 
 // Step 0's condition decides whether the setplay is feasible, before roles
 // are given players and parameters values.
@@ -52,6 +46,12 @@ void check_participants(const Context& cx, const ir::Setplay& sp) {
   Step0Condition(cx, sp).walk(sp);
 
   const StepIndex index(sp);
+  const PlayerSet declared(sp.players.items);
+  std::vector<PlayerSet> participants;  // per step, in `sp.steps` order
+  participants.reserve(sp.steps.size());
+  for (const ir::Step& step : sp.steps) {
+    participants.emplace_back(step.participants, [](const ir::Participation& p) -> const ir::PlayerRef& { return p.player; });
+  }
 
   // Per role: where it first takes part, and whether it is ever positioned or directed.
   struct Activity {
@@ -61,32 +61,34 @@ void check_participants(const Context& cx, const ir::Setplay& sp) {
   };
   std::map<std::string, Activity> roles;
 
-  for (const ir::Step& step : sp.steps) {
+  for (std::size_t i = 0; i < sp.steps.size(); ++i) {
+    const ir::Step& step = sp.steps[i];
+    const PlayerSet& here = participants[i];
     if (const auto* r = std::get_if<ir::RoleRef>(&step.lead_player.value)) roles[r->name].busy = true;
-    if (!takes_part(step, step.lead_player) && !is_wildcard(step.lead_player) &&
-        !undeclared_role(sp, step.lead_player)) {
+    if (!here.contains(step.lead_player) && !is_wildcard(step.lead_player) &&
+        !undeclared_role(declared, step.lead_player)) {
       cx.report(diag::lead_not_participant(cx.at(step.lead_player.range), describe(step.lead_player), step.id.value));
     }
     for (const auto& p : step.participants) {
-      if (const auto* r = std::get_if<ir::RoleRef>(&p.player.value); r && !undeclared_role(sp, p.player)) {
+      if (const auto* r = std::get_if<ir::RoleRef>(&p.player.value); r && !undeclared_role(declared, p.player)) {
         Activity& a = roles[r->name];
         if (!a.seen) a = Activity{r->range, a.busy, true};
         a.busy = a.busy || p.at.has_value();
       }
     }
     for (const ir::Transition& t : step.transitions) {
-      const ir::Step* target = nullptr;
+      const PlayerSet* target = nullptr;  // the participants of a `nextStep`'s target
       if (const auto* n = std::get_if<ir::NextStep>(&t.value)) {
         std::size_t at = index.find(n->step.value);
-        target = at == StepIndex::npos ? nullptr : &sp.steps[at];
+        target = at == StepIndex::npos ? nullptr : &participants[at];
       }
       const auto& directives = ir::visit([](const auto& x) -> const auto& { return x.directives; }, t.value);
       if (!directives) continue;
       for (const ir::Directive& d : directives->items) {
         for (const ir::PlayerRef& who : d.players.items) {
           if (const auto* r = std::get_if<ir::RoleRef>(&who.value)) roles[r->name].busy = true;
-          if (is_wildcard(who) || undeclared_role(sp, who) || takes_part(step, who) ||
-              (target != nullptr && takes_part(*target, who))) {
+          if (is_wildcard(who) || undeclared_role(declared, who) || here.contains(who) ||
+              (target != nullptr && target->contains(who))) {
             continue;
           }
           cx.report(diag::directive_for_non_participant(cx.at(who.range), describe(who), step.id.value,

@@ -176,15 +176,6 @@ void Walker::walk(const ir::Setplay& sp) {
 
 namespace setplay::sema {
 
-bool same_player(const ir::PlayerRef& a, const ir::PlayerRef& b) {
-  const auto* ra = std::get_if<ir::RoleRef>(&a.value);
-  const auto* rb = std::get_if<ir::RoleRef>(&b.value);
-  if (ra != nullptr || rb != nullptr) return ra != nullptr && rb != nullptr && ra->name == rb->name;
-  const auto& fa = std::get<ir::FixedPlayer>(a.value);
-  const auto& fb = std::get<ir::FixedPlayer>(b.value);
-  return fa.team == fb.team && fa.number == fb.number;
-}
-
 bool is_wildcard(const ir::PlayerRef& p) {
   const auto* f = std::get_if<ir::FixedPlayer>(&p.value);
   return f != nullptr && (f->number == 0 || f->team != ir::Team::our);
@@ -196,13 +187,28 @@ std::string describe(const ir::PlayerRef& p) {
   return std::string(ir::name(f.team)) + " player " + std::to_string(f.number);
 }
 
-bool undeclared_role(const ir::Setplay& sp, const ir::PlayerRef& p) {
-  const auto* role = std::get_if<ir::RoleRef>(&p.value);
-  if (role == nullptr) return false;
-  for (const auto& d : sp.players.items) {
-    if (const auto* r = std::get_if<ir::RoleRef>(&d.value); r && r->name == role->name) return false;
+PlayerSet::PlayerSet(const std::vector<ir::PlayerRef>& players) {
+  for (const auto& p : players) add(p);
+}
+
+void PlayerSet::add(const ir::PlayerRef& p) {
+  if (const auto* r = std::get_if<ir::RoleRef>(&p.value)) {
+    roles_.insert(r->name);
+  } else {
+    const auto& f = std::get<ir::FixedPlayer>(p.value);
+    fixed_.emplace(f.team, f.number);
   }
-  return true;
+}
+
+bool PlayerSet::contains(const ir::PlayerRef& p) const {
+  if (const auto* r = std::get_if<ir::RoleRef>(&p.value)) return contains_role(r->name);
+  const auto& f = std::get<ir::FixedPlayer>(p.value);
+  return fixed_.count({f.team, f.number}) != 0;
+}
+
+bool undeclared_role(const PlayerSet& declared, const ir::PlayerRef& p) {
+  const auto* role = std::get_if<ir::RoleRef>(&p.value);
+  return role != nullptr && !declared.contains_role(role->name);
 }
 
 std::optional<double> literal(const ir::DecimalValue& v) {

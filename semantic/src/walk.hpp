@@ -5,6 +5,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
+#include <string_view>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 #include <string>
@@ -71,16 +74,33 @@ Overload(F...) -> Overload<F...>;
 
 namespace setplay::sema {
 
-// Two references to the same player: the same role, or the same fixed player
-// (a bare `6` is our player 6).
-bool same_player(const ir::PlayerRef& a, const ir::PlayerRef& b);
 // Whether a fixed-player reference stands for any player (`:number 0`).
 bool is_wildcard(const ir::PlayerRef& p);
 // "shooter", "our player 6"
 std::string describe(const ir::PlayerRef& p);
-// Whether `p` names a role that `:players` does not declare (reported by the
-// declarations pass; later passes skip such references).
-bool undeclared_role(const ir::Setplay& sp, const ir::PlayerRef& p);
+// A set of players, looked up in constant time: a step's participants, a
+// setplay's `:players`. Two references are the same player when they name the
+// same role or the same fixed player (a bare `6` is our player 6). Scanning the list per reference made
+// the participants pass quadratic (20,000 roles: 8 s in Debug).
+class PlayerSet {
+ public:
+  PlayerSet() = default;
+  explicit PlayerSet(const std::vector<ir::PlayerRef>& players);
+  template <typename Range, typename Get>
+  PlayerSet(const Range& items, Get get) {
+    for (const auto& item : items) add(get(item));
+  }
+  bool contains(const ir::PlayerRef& p) const;
+  bool contains_role(std::string_view name) const { return roles_.count(name) != 0; }
+
+ private:
+  void add(const ir::PlayerRef& p);
+  std::unordered_set<std::string_view> roles_;  // views into the IR, which outlives the set
+  std::set<std::pair<ir::Team, std::int64_t>> fixed_;
+};
+// Whether `p` names a role that `:players` (`declared`) does not declare
+// (reported by the declarations pass; later passes skip such references).
+bool undeclared_role(const PlayerSet& declared, const ir::PlayerRef& p);
 // A literal number, or nothing for a parameter.
 std::optional<double> literal(const ir::DecimalValue& v);
 

@@ -302,6 +302,33 @@ def many_steps(tmp):
     check(ratio < 30, f"lint of {big} steps took {ratio:.1f}x the time of {small}: superlinear")
 
 
+def many_roles_text(n):
+    """n declared roles and n undeclared ones of the same length: every
+    reference is an error whose "did you mean" could look at every role."""
+    roles = " ".join(f"(playerRole :roleName role{i})" for i in range(n))
+    used = " ".join(f"rolx{i}" for i in range(n))
+    return (f"(setplay :name many :players (list {roles})\n"
+            f"  :steps (seq (step :id 0 :leadPlayer role0 :participants (list {used}) :transitions (list (finish)))))\n")
+
+
+@case
+def many_roles(tmp):
+    # "Did you mean" compared each undeclared role with every declared one:
+    # 20,000 of each took 52 s in Release; suggestions are now bounded.
+    times = {}
+    small, big = (1_000, 10_000) if SANITIZED else (2_000, 20_000)
+    for n in (small, big):
+        write(f"{tmp}/r{n}.setplay", many_roles_text(n))
+        r = run(["lint", "--max-errors", "0", f"r{n}.setplay"], tmp, label=f"lint --max-errors 0: {n} roles")
+        expect(r, 1, "SP1004", rf"r{n}\.setplay:2:\d+", max_stderr=1 << 30)
+        times[n] = r.seconds
+    r = run(["lint", f"r{big}.setplay"], tmp, label=f"lint: {big} roles, default error cap")
+    expect(r, 1, "SP1004", rf"r{big}\.setplay:2:\d+")
+    ratio = times[big] / max(times[small], 0.05)
+    print(f"  10x the roles took {ratio:.1f}x the time")
+    check(ratio < 30, f"lint of {big} roles took {ratio:.1f}x the time of {small}: superlinear")
+
+
 @case
 def nul_and_invalid_utf8(tmp):
     text = setplay()
