@@ -36,10 +36,11 @@ bool iequal(std::string_view a, std::string_view b) {
 
 std::optional<std::string_view> nearest(std::string_view word,
                                         std::span<const std::string_view> candidates) {
+  if (candidates.size() > kMaxSuggestionCandidates) return std::nullopt;
   for (auto candidate : candidates) {
     if (iequal(word, candidate)) return candidate;
   }
-  if (word.size() > kMaxSuggestedLength || candidates.size() > kMaxSuggestionCandidates) return std::nullopt;
+  if (word.size() > kMaxSuggestedLength) return std::nullopt;
   std::optional<std::string_view> best;
   std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
   for (auto candidate : candidates) {

@@ -56,8 +56,8 @@ bool fits(ir::ParamType type, ParamSlot slot) {
   return false;
 }
 
-// Declared names are the user's: beyond nearest()'s candidate bound there is
-// no suggestion, and the names are not even copied.
+// Beyond nearest()'s candidate bound it would suggest nothing: the declared
+// names (the user's, any number of them) are not even copied.
 template <typename Map>
 std::optional<std::string_view> nearest_key(std::string_view word, const Map& map) {
   if (map.size() > kMaxSuggestionCandidates) return std::nullopt;

@@ -14,9 +14,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // a case-insensitive match always qualifies, otherwise the distance must be at
 // most a third of the word's length (at least 1).
 //
-// The distance search is skipped for a word longer than kMaxSuggestedLength
-// or among more than kMaxSuggestionCandidates candidates, so that one call
-// costs at most about 256 * 64 * 64 steps: a playbook declaring 20,000 roles
+// Among more than kMaxSuggestionCandidates candidates there is no suggestion,
+// and a word longer than kMaxSuggestedLength gets only a case-insensitive
+// match, so that one call costs at most about 256 * 64 * 64 steps: a playbook declaring 20,000 roles
 // and using 20,000 undeclared ones took 52 s in lint before. Keywords, heads
 // and named regions are far fewer; a human-written setplay has a few roles.
 inline constexpr std::size_t kMaxSuggestedLength = 64;
