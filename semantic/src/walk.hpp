@@ -80,11 +80,11 @@ bool is_wildcard(const ir::PlayerRef& p);
 std::string describe(const ir::PlayerRef& p);
 // A set of players, looked up in constant time: a step's participants, a
 // setplay's `:players`. Two references are the same player when they name the
-// same role or the same fixed player (a bare `6` is our player 6). Scanning the list per reference made
-// the participants pass quadratic (20,000 roles: 8 s in Debug).
+// same role or the same fixed player (a bare `6` is our player 6). Scanning
+// the list per reference made the participants pass quadratic (20,000 roles:
+// 8 s in Debug).
 class PlayerSet {
  public:
-  PlayerSet() = default;
   explicit PlayerSet(const std::vector<ir::PlayerRef>& players);
   template <typename Range, typename Get>
   PlayerSet(const Range& items, Get get) {

@@ -297,9 +297,14 @@ def many_steps(tmp):
     for verb in verbs if FULL else verbs[:1]:  # ~10 s each in Debug, three times that under ASan
         r = run([*verb, f"s{big}.setplay"], tmp, label=f"{' '.join(verb)}: {big} steps")
         expect(r, 0)
+    check_linear("steps", times, small, big)
+
+
+def check_linear(what, times, small, big):
+    """10x the input must not take 30x the time (a quadratic pass takes 100x)."""
     ratio = times[big] / max(times[small], 0.05)
-    print(f"  10x the steps took {ratio:.1f}x the time")
-    check(ratio < 30, f"lint of {big} steps took {ratio:.1f}x the time of {small}: superlinear")
+    print(f"  10x the {what} took {ratio:.1f}x the time")
+    check(ratio < 30, f"lint of {big} {what} took {ratio:.1f}x the time of {small}: superlinear")
 
 
 def many_roles_text(n):
@@ -324,9 +329,7 @@ def many_roles(tmp):
         times[n] = r.seconds
     r = run(["lint", f"r{big}.setplay"], tmp, label=f"lint: {big} roles, default error cap")
     expect(r, 1, "SP1004", rf"r{big}\.setplay:2:\d+")
-    ratio = times[big] / max(times[small], 0.05)
-    print(f"  10x the roles took {ratio:.1f}x the time")
-    check(ratio < 30, f"lint of {big} roles took {ratio:.1f}x the time of {small}: superlinear")
+    check_linear("roles", times, small, big)
 
 
 @case
