@@ -1,5 +1,6 @@
 #include "drawing.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 #include "atomic_write.hpp"
@@ -9,11 +10,26 @@
 
 namespace setplay::cli {
 
+namespace {
+
+// The setplay's name; for several, the file's name without its folder and
+// extension (or "setplays" for several files) and how many there are.
+std::string page_title(const Inputs& inputs, const ir::Playbook& playbook) {
+  if (playbook.setplays.size() == 1) return playbook.setplays.front().name;
+  std::string stem = "setplays";
+  if (inputs.files.size() == 1 && inputs.files.front().path != "-") {
+    stem = std::filesystem::path(inputs.files.front().path).stem().string();
+  }
+  return stem + " \u00b7 " + std::to_string(playbook.setplays.size()) + " setplays";
+}
+
+}  // namespace
+
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
                      DrawingInput& input) {
   if (int code = check_common_usage(verb, common); code >= 0) return code;
   DiagnosticPrinter printer(common);
-  SourceManager sources;
+  SourceManager& sources = input.sources;
   DiagnosticEngine diagnostics(common.max_errors);
   Inputs inputs = read_inputs(common.paths, sources, diagnostics);
   for (const Input& in : inputs.files) {
@@ -28,7 +44,10 @@ int load_for_drawing(std::string_view verb, const CommonOptions& common, const s
   for (Input& in : inputs.files) {
     for (ir::Setplay& sp : in.playbook.setplays) {
       names.push_back(sp.name);
-      if (setplay_name.empty() || sp.name == setplay_name) input.playbook.setplays.push_back(std::move(sp));
+      if (setplay_name.empty() || sp.name == setplay_name) {
+        input.playbook.setplays.push_back(std::move(sp));
+        input.files.push_back(in.file);
+      }
     }
   }
   if (!setplay_name.empty() && input.playbook.setplays.empty()) {
@@ -44,9 +63,7 @@ int load_for_drawing(std::string_view verb, const CommonOptions& common, const s
     std::cerr << "setplaytool " << verb << ": error: the input holds no setplay to draw\n";
     return kInputErrors;
   }
-  input.title = inputs.files.size() == 1 ? inputs.files.front().path : std::string("setplays");
-  if (input.title == "-") input.title = "<stdin>";
-  if (!setplay_name.empty()) input.title += " \u00b7 " + setplay_name;
+  input.title = page_title(inputs, input.playbook);
   return -1;
 }
 

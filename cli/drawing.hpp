@@ -15,7 +15,9 @@ namespace setplay::cli {
 
 struct DrawingInput {
   ir::Playbook playbook;  // the setplays of every input, in order
-  std::string title;      // the input's name, for page titles
+  std::string title;      // for page titles: the setplay's name, or the file's and how many setplays
+  SourceManager sources;  // what was read, for diagnostics about the drawing
+  std::vector<FileId> files;  // the file of each setplay of `playbook`
 };
 
 // graph's and render's --help.

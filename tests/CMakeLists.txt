@@ -10,6 +10,8 @@ target_link_libraries(setplay_unit_tests PRIVATE Catch2::Catch2WithMain setplay:
                       setplay::backends fmt::fmt)
 # The lexer is private to the frontend; its unit test reaches in on purpose.
 target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frontend/sexpr)
+# So is the field scene of the drawings (test_field_drawing.cpp).
+target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)
 target_compile_definitions(setplay_unit_tests PRIVATE
   SETPLAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 setplay_warnings(setplay_unit_tests)
@@ -76,8 +78,10 @@ add_test(NAME docs/rules COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME drawing/end-to-end COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/drawing/drawing_test.py
                                          $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME drawing/chromium COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/drawing/chromium_test.py
-                                       $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples/playon-one-two.setplay)
+                                       $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples/restarts-playbook.setplay)
 set_tests_properties(drawing/end-to-end drawing/chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME drawing/labels COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/drawing/labels_test.py
+                                     $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples)
 
 # --- hostile inputs and "nothing lost" (docs/hardening.md): one test per case --
 # Under ASan the address-space limit is left out (ASan reserves terabytes of it).

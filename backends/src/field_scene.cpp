@@ -1,10 +1,14 @@
 #include "field_scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 
+#include <fmt/format.h>
+
 #include "overload.hpp"
+#include "setplay/ir/number_format.hpp"
 #include "setplay/geometry/regions.hpp"
 #include "short_text.hpp"
 
@@ -15,8 +19,13 @@ namespace {
 using geometry::Vec2;
 
 struct Resolved {
+  Resolved() = default;
+  Resolved(Vec2 at_, bool estimated_, SourceRange range_ = {}, std::optional<Vec2> moved_from_ = {})
+      : at(at_), estimated(estimated_), range(range_), moved_from(moved_from_) {}
   Vec2 at;
   bool estimated = false;
+  SourceRange range;               // what put it there, for the clipping warning
+  std::optional<Vec2> moved_from;  // set when the transition into this step moved it
 };
 
 struct ResolvedShape {
@@ -146,6 +155,7 @@ class SceneBuilder {
   Scene run() {
     const ir::Step& step = *scene_.step;
     place_participants(step);
+    trace_players();
     if (step.condition) condition(*step.condition);
     for (const ir::Transition& t : step.transitions) {
       if (const auto& c = condition_of(t)) condition(*c);
@@ -153,6 +163,7 @@ class SceneBuilder {
         for (const ir::Directive& directive : d->items) this->directive(directive, transition_label(t));
       }
     }
+    clip();
     return std::move(scene_);
   }
 
@@ -197,9 +208,9 @@ class SceneBuilder {
         continue;
       }
       if (!std::holds_alternative<Vec2>(shape->shape)) {
-        add_region(shape->shape, shorttext::region(*p.at), RegionUse::position, shape->estimated);
+        add_region(shape->shape, shorttext::region(*p.at), RegionUse::position, shape->estimated, p.at->range);
       }
-      current_.players[name] = Resolved{geometry::centre(shape->shape), shape->estimated};
+      current_.players[name] = Resolved{geometry::centre(shape->shape), shape->estimated, p.at->range};
     }
     const std::string lead = shorttext::player(step.lead_player);
     for (const std::string& name : here) {
@@ -211,11 +222,54 @@ class SceneBuilder {
     if (std::find(here.begin(), here.end(), lead) == here.end()) note("lead " + lead + " is not a participant");
   }
 
-  void add_region(const geometry::Shape& shape, std::string label, RegionUse use, bool estimated) {
+  // Where each drawn player came from, and what placed it.
+  void trace_players() {
+    for (PlacedPlayer& p : scene_.players) {
+      const Resolved& now = current_.players.at(p.name);
+      p.range = now.range;
+      auto before = previous_.players.find(p.name);
+      if (now.moved_from) {
+        p.came_from = now.moved_from;
+      } else if (before != previous_.players.end() && geometry::distance(before->second.at, now.at) > 1e-6) {
+        p.came_from = before->second.at;
+      }
+    }
+  }
+
+  // Leaves out what lies beyond the field and its outside margin: drawn, it
+  // would fall outside the picture or stretch it.
+  void clip() {
+    const auto surface = geometry::surface_rect(league_);
+    auto off = [&](Vec2 v) { return geometry::outside_field(league_, v); };
+    auto xy = [](Vec2 v) { return "(" + ir::format_number(v.x) + ", " + ir::format_number(v.y) + ")"; };
+    std::erase_if(scene_.players, [&](const PlacedPlayer& p) {
+      if (!off(p.at)) return false;
+      scene_.clipped.push_back({"`" + p.name + "` at " + xy(p.at), p.range});
+      return true;
+    });
+    std::erase_if(scene_.regions, [&](const DrawnRegion& r) {
+      if (geometry::intersects(r.shape, surface)) return false;
+      scene_.clipped.push_back({"region `" + r.label + "`", r.range});
+      return true;
+    });
+    std::erase_if(scene_.arrows, [&](const Arrow& a) {
+      if (!off(a.from) && !off(a.to)) return false;
+      scene_.clipped.push_back({"the arrow from " + xy(a.from) + " to " + xy(a.to), a.range});
+      return true;
+    });
+    std::erase_if(scene_.opponents, [&](const PlacedOpponent& o) {
+      if (!off(o.at)) return false;
+      scene_.clipped.push_back({"opponent `" + o.name + "` at " + xy(o.at), o.range});
+      return true;
+    });
+    if (scene_.ball && off(*scene_.ball)) scene_.ball.reset();
+  }
+
+  void add_region(const geometry::Shape& shape, std::string label, RegionUse use, bool estimated, SourceRange range) {
     for (const DrawnRegion& r : scene_.regions) {
       if (r.label == label) return;
     }
-    scene_.regions.push_back({shape, std::move(label), use, estimated});
+    scene_.regions.push_back({shape, std::move(label), use, estimated, range});
   }
 
   std::optional<ResolvedShape> region(const ir::Region& r, RegionUse use) {
@@ -224,7 +278,9 @@ class SceneBuilder {
       note("region " + shorttext::region(r) + ": " + unresolved_reason(r) + ", not drawn");
       return std::nullopt;
     }
-    if (!std::holds_alternative<Vec2>(shape->shape)) add_region(shape->shape, shorttext::region(r), use, shape->estimated);
+    if (!std::holds_alternative<Vec2>(shape->shape)) {
+      add_region(shape->shape, shorttext::region(r), use, shape->estimated, r.range);
+    }
     return shape;
   }
 
@@ -233,10 +289,59 @@ class SceneBuilder {
                         [&](const ir::CondOr& o) { for (const auto& x : o.operands) condition(x); },
                         [&](const ir::CondNot& n) { condition(*n.operand); },
                         [&](const ir::CondBallPos& b) { region(b.region, RegionUse::condition); },
-                        [&](const ir::CondPlayerPos& p) { region(p.region, RegionUse::condition); },
+                        [&](const ir::CondPlayerPos& p) {
+                          auto shape = region(p.region, RegionUse::condition);
+                          opponents_in(p, shape ? std::optional<Vec2>(geometry::centre(shape->shape)) : std::nullopt);
+                        },
+                        [&](const ir::CondBallOwner& b) {
+                          for (const ir::PlayerRef& who : b.players.items) {
+                            if (is_opponent(who)) list_opponent(shorttext::player(who) + ": owns the ball");
+                          }
+                        },
                         [&](const ir::CondCanPassRegion& p) { region(p.to, RegionUse::condition); },
                         [](const auto&) {}},
                c.value);
+  }
+
+  static bool is_opponent(const ir::PlayerRef& p) {
+    const auto* f = std::get_if<ir::FixedPlayer>(&p.value);
+    return f && f->team == ir::Team::opp;
+  }
+
+  void list_opponent(std::string text) {
+    auto& l = scene_.opponents_listed;
+    if (std::find(l.begin(), l.end(), text) == l.end()) l.push_back(std::move(text));
+  }
+
+  // The opponents a `ppos` needs in its region: `:min` of them, spread
+  // around the region's centre; with no `:min` (at most so many there) or no
+  // known place, they are listed.
+  void opponents_in(const ir::CondPlayerPos& p, std::optional<Vec2> centre) {
+    std::int64_t min = 0;
+    if (p.min) {
+      if (const auto* n = std::get_if<ir::Integer>(&p.min->value)) min = n->value;
+    }
+    std::int64_t max = -1;
+    if (p.max) {
+      if (const auto* n = std::get_if<ir::Integer>(&p.max->value)) max = n->value;
+    }
+    const std::string where = shorttext::region(p.region);
+    for (const ir::PlayerRef& who : p.players.items) {
+      if (!is_opponent(who)) continue;
+      const std::string name = shorttext::player(who);
+      if (min < 1 || !centre) {
+        list_opponent(name + ": " + (max >= 0 ? fmt::format("{}..{}", min, max) : fmt::format("{} or more", min)) + " in " +
+                      where);
+        continue;
+      }
+      // A fixed opponent is one player; `any opp` stands for `:min` of them.
+      const std::int64_t count = std::get<ir::FixedPlayer>(who.value).number == 0 ? std::min<std::int64_t>(min, 5) : 1;
+      for (std::int64_t k = 0; k < count; ++k) {
+        const double angle = 2 * 3.14159265358979 * static_cast<double>(k) / static_cast<double>(count);
+        const double spread = count > 1 ? 0.012 * league_.field_length : 0;
+        scene_.opponents.push_back({name, *centre + Vec2{spread * std::cos(angle), spread * std::sin(angle)}, p.region.range});
+      }
+    }
   }
 
   std::optional<Resolved> where(const ir::PlayerRef& p) const {
@@ -246,12 +351,12 @@ class SceneBuilder {
   }
 
   void arrow(const std::optional<Resolved>& from, const std::optional<Resolved>& to, bool to_estimated, ArrowKind kind,
-             const std::string& label, const std::string& what) {
+             const std::string& label, const std::string& what, SourceRange range) {
     if (!from || !to) {
       note(what + ": " + (from ? "target" : "player") + " position not known, no arrow");
       return;
     }
-    scene_.arrows.push_back({from->at, to->at, kind, label, from->estimated || to->estimated || to_estimated});
+    scene_.arrows.push_back({from->at, to->at, kind, label, from->estimated || to->estimated || to_estimated, range});
   }
 
   void action(const ir::Action& a, const ir::PlayerRef& who, const std::string& label) {
@@ -260,21 +365,32 @@ class SceneBuilder {
     auto to_region = [&](const ir::Region& r, ArrowKind kind) {
       auto shape = region(r, RegionUse::action);
       if (!shape) return;
-      arrow(from, Resolved{geometry::centre(shape->shape), shape->estimated}, false, kind, label, what);
+      arrow(from, Resolved{geometry::centre(shape->shape), shape->estimated}, false, kind, label, what, a.range);
     };
     ir::visit(Overload{[&](const ir::ActPos& p) { to_region(p.region, ArrowKind::move); },
                         [&](const ir::ActDribble& d) { to_region(d.region, ArrowKind::dribble); },
                         [&](const ir::ActBto& b) {
                           if (const auto* r = std::get_if<ir::Region>(&b.target)) return to_region(*r, ArrowKind::kick);
                           for (const ir::PlayerRef& to : std::get<ir::PlayerList>(b.target).items) {
-                            arrow(from, where(to), false, ArrowKind::pass, label, what);
+                            arrow(from, where(to), false, ArrowKind::pass, label, what, a.range);
                           }
                         },
                         [&](const ir::ActShoot&) {
-                          arrow(from, Resolved{geometry::their_goal(league_), false}, false, ArrowKind::shoot, label, what);
+                          arrow(from, Resolved{geometry::their_goal(league_), false}, false, ArrowKind::shoot, label, what,
+                                a.range);
                         },
                         [&](const ir::ActClear& c) { region(c.region, RegionUse::action); },
                         [&](const ir::ActOline& o) { region(o.region, RegionUse::action); },
+                        [&](const ir::ActMark& m) {
+                          for (const ir::PlayerRef& o : m.players.items) {
+                            if (is_opponent(o)) list_opponent(shorttext::player(o) + ": marked by " + shorttext::player(who));
+                          }
+                        },
+                        [&](const ir::ActTackle& t) {
+                          for (const ir::PlayerRef& o : t.players.items) {
+                            if (is_opponent(o)) list_opponent(shorttext::player(o) + ": tackled by " + shorttext::player(who));
+                          }
+                        },
                         [&](const ir::ActMarkLine& m) {
                           if (const auto* r = std::get_if<ir::Region>(&m.target)) region(*r, RegionUse::action);
                         },
@@ -330,6 +446,55 @@ std::optional<Vec2> ball_after(const ir::Transition& t, const Env& at, const geo
   return ball;
 }
 
+// Moves the players the transition `t` sends somewhere, in `next` (the
+// positions the next step starts from; `at` is where they stood): the target
+// of a `pos` or a dribble, and, after a kick to a region, the interceptor
+// goes where the ball went. Targets are evaluated with the positions `at`.
+void carry_moves(const ir::Transition& t, const Env& at, Env& next, const geometry::LeagueProfile& league) {
+  for (auto& [name, p] : next.players) p.moved_from.reset();
+  const auto& d = directives_of(t);
+  if (!d) return;
+  bool kicked_to_region = false;
+  auto kicks = [&](auto& self, const ir::Action& a) -> void {
+    if (const auto* b = std::get_if<ir::ActBto>(&a.value); b && std::holds_alternative<ir::Region>(b->target)) {
+      kicked_to_region = true;
+    } else if (const auto* s = std::get_if<ir::ActSeq>(&a.value)) {
+      for (const ir::Action& x : s->actions) self(self, x);
+    }
+  };
+  for (const ir::Directive& directive : d->items) {
+    for (const ir::Action& a : directive.actions.items) kicks(kicks, a);
+  }
+  auto move = [&](const std::string& who, Vec2 to, SourceRange range) {
+    auto it = next.players.find(who);
+    std::optional<Vec2> from;
+    if (it != next.players.end()) from = it->second.moved_from ? it->second.moved_from : it->second.at;
+    next.players[who] = Resolved{to, true, range, from};
+  };
+  auto visit = [&](auto& self, const std::string& who, const ir::Action& a) -> void {
+    auto to_region = [&](const ir::Region& r) {
+      if (auto s = resolve(r, at, league)) move(who, geometry::centre(s->shape), r.range);
+    };
+    ir::visit(Overload{[&](const ir::ActPos& p) { to_region(p.region); },
+                        [&](const ir::ActDribble& dr) { to_region(dr.region); },
+                        [&](const ir::ActIntercept&) {
+                          if (kicked_to_region && next.ball) move(who, *next.ball, a.range);
+                        },
+                        [&](const ir::ActReceiveBall&) {
+                          if (kicked_to_region && next.ball) move(who, *next.ball, a.range);
+                        },
+                        [&](const ir::ActSeq& s) { for (const ir::Action& x : s.actions) self(self, who, x); },
+                        [](const auto&) {}},
+               a.value);
+  };
+  for (const ir::Directive& directive : d->items) {
+    if (directive.negated) continue;
+    for (const ir::PlayerRef& who : directive.players.items) {
+      for (const ir::Action& a : directive.actions.items) visit(visit, shorttext::player(who), a);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<Scene> build_scenes(const ir::Setplay& sp, const geometry::LeagueProfile& league) {
@@ -365,6 +530,7 @@ std::vector<Scene> build_scenes(const ir::Setplay& sp, const geometry::LeaguePro
         queued[*j] = true;
         entry[*j].players = here.players;
         entry[*j].ball = ball_after(t, here, league);
+        carry_moves(t, here, entry[*j], league);
         previous[*j] = sp.steps[i].id.value;
         queue.push_back(*j);
       }

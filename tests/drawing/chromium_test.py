@@ -5,7 +5,8 @@
 
 Renders the page, loads it with Debian's `chromium --headless`, takes a
 screenshot (a PNG of sensible size) and dumps the DOM (every step's panel is
-there), and fails on any console message, script error or failed resource
+there; the playbook index has a card per setplay, each linking to a section
+of the page), and fails on any console message, script error or failed resource
 load in Chromium's log. To show that the log check can fail, a page with a
 broken script and a missing image must be caught. Exit 77 (skipped) when
 Chromium is not installed.
@@ -79,6 +80,18 @@ def main():
     panels = len(re.findall(r'<svg id="spf-sp\d+-s\d+"', dom))
     if panels != steps:
         failures.append(f"the DOM has {panels} step panels, the example {steps} steps")
+    # The index: a card per setplay, each linking to a section the page has.
+    with open(example, encoding="utf-8") as f:
+        setplays = len(re.findall(r"\(\s*setplay\s+:name", re.sub(r";[^\n]*", "", f.read())))
+    links = re.findall(r'<a class="card" href="#([^"]+)"', dom)
+    ids = set(re.findall(r'<section class="setplay" id="([^"]+)"', dom))
+    if len(links) != setplays:
+        failures.append(f"the index has {len(links)} cards, the example {setplays} setplays")
+    for target in links:
+        if target not in ids:
+            failures.append(f"the index links to #{target}, which no section has")
+    if len(set(links)) != len(links):
+        failures.append("two cards of the index link to the same section")
     if shutil.which("dot") and 'class="graph"' not in dom:
         failures.append("the state diagram is missing although dot is installed")
     failures += ["page problem: " + l for l in problems(r)]

@@ -46,6 +46,13 @@ struct LeagueProfile {
   double penalty_box_width;  // across the field, centred on the goal
   double goal_width;         // between the posts
   double centre_circle_radius;
+  // The other markings, for the field drawings; 0 where the league's field
+  // has no such marking.
+  double goal_area_depth;        // from the goal line into the field
+  double goal_area_width;        // across the field, centred on the goal
+  double penalty_spot_distance;  // from the goal line, on the long axis
+  double penalty_arc_radius;     // around the penalty spot, the part outside the penalty box
+  double corner_arc_radius;
 
   // How far beyond the lines a point still lies on the playing surface (the
   // run-off area robots or simulated players can reach). A point farther out
