@@ -106,7 +106,21 @@ geometry::Rect bounds(const geometry::Shape& s, const geometry::Rect& clip) {
                },
                [&](const geometry::Arc& a) {
                  if (a.radius_large < 0) return clip;
-                 return geometry::expanded(geometry::Rect{a.centre, a.centre}, a.radius_large);
+                 if (a.angle_span >= 360) return geometry::expanded(geometry::Rect{a.centre, a.centre}, a.radius_large);
+                 // A sector: its inner and outer edges, every 5 degrees.
+                 geometry::Rect r{a.centre, a.centre};
+                 auto grow = [&](double radius, double degrees) {
+                   const double t = degrees * std::numbers::pi / 180;
+                   const Vec2 v{a.centre.x + radius * std::cos(t), a.centre.y + radius * std::sin(t)};
+                   r.min = {std::min(r.min.x, v.x), std::min(r.min.y, v.y)};
+                   r.max = {std::max(r.max.x, v.x), std::max(r.max.y, v.y)};
+                 };
+                 if (a.radius_small > 0) r = geometry::Rect{{1e300, 1e300}, {-1e300, -1e300}};
+                 for (double radius : {a.radius_small, a.radius_large}) {
+                   for (double d = 0; d < a.angle_span; d += 5) grow(radius, a.angle_begin + d);
+                   grow(radius, a.angle_begin + a.angle_span);
+                 }
+                 return r;
                },
                [&](const geometry::Plane&) { return clip; }, [](const Vec2& v) { return geometry::Rect{v, v}; }},
       s);
@@ -117,22 +131,26 @@ geometry::Rect bounds(const geometry::Shape& s, const geometry::Rect& clip) {
 
 class Panel {
  public:
+  // A thumbnail (the playbook index) is the whole field with its markers
+  // only: no header, labels or notes.
   Panel(const ir::Setplay& sp, const field::Scene& scene, const geometry::LeagueProfile& league, const FieldDrawOptions& o,
-        std::string id)
-      : sp_(sp), scene_(scene), league_(league), id_(std::move(id)) {
+        std::string id, bool thumbnail = false)
+      : sp_(sp), scene_(scene), league_(league), id_(std::move(id)), thumbnail_(thumbnail) {
+    if (thumbnail_) header_ = 0;
     margin_ = std::max(0.05 * league.field_length, league.outside_margin);
     full_ = geometry::expanded(geometry::field_rect(league), margin_);
-    view_ = o.full_field ? full_ : zoomed();
+    view_ = o.full_field || thumbnail_ ? full_ : zoomed();
     scale_ = o.field_width_px / (view_.max.x - view_.min.x);
     field_h_ = (view_.max.y - view_.min.y) * scale_;
     width_ = o.field_width_px + 2 * kPad;
-    place_labels();
-    if (!scene.opponents_listed.empty()) {
+    if (!thumbnail_) place_labels();
+    if (!thumbnail_ && !scene.opponents_listed.empty()) {
       std::string line = "opponents:";
       for (const std::string& who : scene.opponents_listed) line += (line.size() > 10 ? "; " : " ") + who;
       legend_.push_back(std::move(line));
     }
-    height_ = kPad + kHeader + field_h_ + static_cast<double>(legend_.size() + scene.notes.size()) * kNoteLine + kPad;
+    const std::size_t lines = thumbnail_ ? 0 : legend_.size() + scene.notes.size();
+    height_ = kPad + header_ + field_h_ + static_cast<double>(lines) * kNoteLine + kPad;
   }
 
   double height() const { return height_; }
@@ -145,9 +163,11 @@ class Panel {
                         num(width_), num(height_), nested ? "" : " xmlns=\"http://www.w3.org/2000/svg\"");
     out_ += fmt::format("<rect width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(width_), num(height_));
     out_ += fmt::format("<clipPath id=\"{}-view\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", id_,
-                        num(kPad), num(kPad + kHeader), num(width_ - 2 * kPad), num(field_h_));
-    header();
-    inset();
+                        num(kPad), num(kPad + header_), num(width_ - 2 * kPad), num(field_h_));
+    if (!thumbnail_) {
+      header();
+      inset();
+    }
     field_lines();
     regions();
     trails();
@@ -156,14 +176,14 @@ class Panel {
     players();
     ball();
     labels();
-    notes();
+    if (!thumbnail_) notes();
     out_ += "</svg>\n";
     return out_;
   }
 
  private:
   double px(double x) const { return kPad + (x - view_.min.x) * scale_; }
-  double py(double y) const { return kPad + kHeader + (y - view_.min.y) * scale_; }
+  double py(double y) const { return kPad + header_ + (y - view_.min.y) * scale_; }
 
   // The part of the field the step uses: the box around its players, their
   // trails, arrows, ball and regions (cut to the surface), with a margin,
@@ -370,7 +390,7 @@ class Panel {
     out_ += "</g>\n";
   }
 
-  double player_radius() const { return std::clamp(1.1 * scale_, 6.0, 9.0); }
+  double player_radius() const { return std::clamp(1.1 * scale_, thumbnail_ ? 3.0 : 6.0, 9.0); }
 
   // A faint line from where the previous step left a player to where it is
   // now, and a hollow ghost of it there.
@@ -454,7 +474,7 @@ class Panel {
   // short key there instead, and the legend under the field says what the
   // key stands for.
   void place_labels() {
-    field::LabelPlacer placer({kPad, kPad + kHeader, width_ - kPad, kPad + kHeader + field_h_});
+    field::LabelPlacer placer({kPad, kPad + header_, width_ - kPad, kPad + header_ + field_h_});
     const double r = player_radius();
     for (const field::PlacedPlayer& p : scene_.players) {
       const double e = r + (p.lead ? 5.5 : 1);
@@ -523,7 +543,7 @@ class Panel {
   }
 
   void notes() {
-    double y = kPad + kHeader + field_h_ + kNoteLine - 3;
+    double y = kPad + header_ + field_h_ + kNoteLine - 3;
     for (const std::string& n : legend_) {
       text(kPad, y, n, "class=\"legend\" font-size=\"11\" fill=\"#1a1a1a\"");
       y += kNoteLine;
@@ -538,6 +558,8 @@ class Panel {
   const field::Scene& scene_;
   const geometry::LeagueProfile& league_;
   std::string id_;
+  bool thumbnail_ = false;
+  double header_ = kHeader;
   double margin_ = 0, scale_ = 1, field_h_ = 0, width_ = 0, height_ = 0;
   geometry::Rect full_, view_;  // in field coordinates: the whole field with a margin, what this panel shows
   struct Label {
@@ -613,7 +635,7 @@ std::string playbook_index(const ir::Playbook& playbook, const FieldDrawOptions&
     out += fmt::format("<span class=\"facts\">{} \u00b7 {} step{}</span>\n", mode.empty() ? "any play mode" : xml(mode),
                        sp.steps.size(), sp.steps.size() == 1 ? "" : "s");
     if (!scenes.empty()) {
-      Panel panel(sp, scenes[first], league, small, fmt::format("spf-thumb{}", i));
+      Panel panel(sp, scenes[first], league, small, fmt::format("spf-thumb{}", i), true);
       out += panel.draw(0, false);
     }
     out += "</a>\n";
