@@ -23,7 +23,7 @@ bool overlap(const LabelBox& a, const LabelBox& b) { return a.x0 < b.x1 && b.x0 
 
 LabelBox text_box(double x, double baseline, std::string_view text, double size, bool bold) {
   const double width = static_cast<double>(characters(text)) * size * (bold ? 0.7 : 0.62);
-  return {x, baseline - 0.8 * size, x + width, baseline + 0.25 * size};
+  return {x, baseline - 0.93 * size, x + width, baseline + 0.24 * size};
 }
 
 bool LabelPlacer::free(const LabelBox& b) const {
@@ -51,7 +51,7 @@ std::optional<PlacedLabel> LabelPlacer::place(geometry::Vec2 anchor, double clea
       if (!free(box)) continue;
       PlacedLabel out;
       out.x = box.x0;
-      out.baseline = box.y0 + 0.8 * size;
+      out.baseline = box.y0 + 0.93 * size;
       out.box = box;
       out.far = ring > 0;
       taken_.push_back(box);

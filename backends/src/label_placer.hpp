@@ -21,7 +21,7 @@ bool overlap(const LabelBox& a, const LabelBox& b);
 
 // The box of `text` set at font size `size` with its start at x and baseline
 // at y: wide enough for DejaVu Sans (what Chromium picks for Helvetica here),
-// the widest of the usual sans fonts.
+// the widest of the usual sans fonts; its ascent and descent above and below.
 LabelBox text_box(double x, double baseline, std::string_view text, double size, bool bold);
 
 struct PlacedLabel {

@@ -6,7 +6,8 @@
 Renders the page, loads it with Debian's `chromium --headless`, takes a
 screenshot (a PNG of sensible size) and dumps the DOM (every step's panel is
 there; the playbook index has a card per setplay, each linking to a section
-of the page), and fails on any console message, script error or failed resource
+of the page; no two labels of a panel overlap as Chromium measures them),
+and fails on any console message, script error or failed resource
 load in Chromium's log. To show that the log check can fail, a page with a
 broken script and a missing image must be caught. Exit 77 (skipped) when
 Chromium is not installed.
@@ -43,6 +44,38 @@ def load(browser, page, extra):
 
 def problems(result):
     return [l for l in result.stderr.decode("utf-8", "replace").splitlines() if PROBLEMS.search(l)]
+
+
+MEASURE = """<pre id="measured"></pre><script>
+const found = [];
+let count = 0;
+for (const panel of document.querySelectorAll('svg[id^="spf-sp"]')) {
+  const boxes = [...panel.querySelectorAll('text.label')].map(t => [t.textContent, t.getBBox()]);
+  count += boxes.length;
+  for (let i = 0; i < boxes.length; i++)
+    for (let j = i + 1; j < boxes.length; j++) {
+      const a = boxes[i][1], b = boxes[j][1];
+      if (a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height)
+        found.push(panel.id + ': ' + boxes[i][0] + ' / ' + boxes[j][0]);
+    }
+}
+document.getElementById('measured').textContent = 'labels ' + count + '\\n' + found.join('\\n');
+</script>"""
+
+
+def measured_overlaps(browser, page, tmp):
+    with open(page, encoding="utf-8") as f:
+        html = f.read()
+    probe = os.path.join(tmp, "measure.html")
+    with open(probe, "w", encoding="utf-8") as f:
+        f.write(html.replace("</body>", MEASURE + "</body>"))
+    dom = load(browser, probe, ["--dump-dom", "--virtual-time-budget=5000"]).stdout.decode("utf-8", "replace")
+    m = re.search(r'<pre id="measured">labels (\d+)\n?(.*?)</pre>', dom, re.S)
+    if not m:
+        return ["the label measurement did not run"]
+    if int(m.group(1)) == 0:
+        return ["the page has no labels to measure"]
+    return ["labels overlap as Chromium draws them: " + l for l in m.group(2).splitlines() if l.strip()]
 
 
 def main():
@@ -96,12 +129,24 @@ def main():
         failures.append("the state diagram is missing although dot is installed")
     failures += ["page problem: " + l for l in problems(r)]
 
+    # Labels measured by the browser itself: in a copy of the page, a script
+    # takes every label's bounding box (getBBox, in the panel's coordinates)
+    # and writes the overlaps it finds into the DOM.
+    failures += measured_overlaps(browser, page, tmp)
+
     # The check must be able to fail: a page with a script error and a missing image.
     broken = os.path.join(tmp, "broken.html")
     with open(broken, "w") as f:
         f.write('<!DOCTYPE html><html><body><img src="missing.png"><script>undefined_function();</script></body></html>')
     if not problems(load(browser, broken, ["--dump-dom"])):
         failures.append("the log check did not catch a broken page")
+    overlapping = os.path.join(tmp, "overlapping.html")
+    with open(overlapping, "w") as f:
+        f.write('<!DOCTYPE html><html><body><svg id="spf-sp0-s0" width="300" height="200">'
+                '<text class="label" x="50" y="50" font-size="12">cornerP</text>'
+                '<text class="label" x="60" y="55" font-size="11">nearPost</text></svg></body></html>')
+    if len(measured_overlaps(browser, overlapping, tmp)) != 1:
+        failures.append("the label measurement did not catch two overlapping labels")
 
     for f in failures:
         print("FAIL:", f)

@@ -7,7 +7,7 @@ Renders every example (zoomed, the default, and with --full-field), and in
 every step's panel measures each `<text class="label">` from the SVG: its x,
 baseline, font size, weight and text give its box under the font metrics the
 drawings assume (the widest usual sans, DejaVu Sans: 0.62 em a character,
-0.7 em in bold; 0.8 em above the baseline, 0.25 em below). Fails when two
+0.7 em in bold; 0.93 em above the baseline, 0.24 em below, its ascent and descent). Fails when two
 boxes intersect or a box meets a player's or an opponent's disc. A drawing
 made to overlap must be caught, so that the check can fail.
 """
@@ -29,7 +29,7 @@ def label_box(text):
         x -= width / 2
     elif anchor == "end":
         x -= width
-    return (x, y - 0.8 * size, x + width, y + 0.25 * size)
+    return (x, y - 0.93 * size, x + width, y + 0.24 * size)
 
 
 def boxes_meet(a, b):
