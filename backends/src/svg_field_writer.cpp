@@ -426,10 +426,10 @@ class Panel {
     }
   }
 
-  void ball() {
-    if (!scene_.ball) return;
+  // Where the ball is drawn, in pixels: at a player's feet rather than
+  // hidden under the marker.
+  Vec2 ball_at() const {
     double x = px(scene_.ball->x), y = py(scene_.ball->y);
-    // At a player's feet rather than hidden under the marker.
     for (const field::PlacedPlayer& p : scene_.players) {
       if (geometry::distance({px(p.at.x), py(p.at.y)}, {x, y}) < player_radius()) {
         x += player_radius() * 0.8;
@@ -437,9 +437,17 @@ class Panel {
         break;
       }
     }
+    return {x, y};
+  }
+
+  double ball_radius() const { return std::max(3.5, 0.6 * scale_); }
+
+  void ball() {
+    if (!scene_.ball) return;
+    const auto [x, y] = ball_at();
     out_ += fmt::format("<circle class=\"ball\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#ffffff\" stroke=\"#000000\" "
                         "stroke-width=\"1\" stroke-dasharray=\"2,1\"><title>ball (estimated)</title></circle>\n",
-                        num(x), num(y), num(std::max(3.5, 0.6 * scale_)));
+                        num(x), num(y), num(ball_radius()));
   }
 
   void opponents() {
@@ -479,6 +487,11 @@ class Panel {
     for (const field::PlacedPlayer& p : scene_.players) {
       const double e = r + (p.lead ? 5.5 : 1);
       placer.block({px(p.at.x) - e, py(p.at.y) - e, px(p.at.x) + e, py(p.at.y) + e});
+    }
+    if (scene_.ball) {
+      const Vec2 b = ball_at();
+      const double e = ball_radius() + 1;
+      placer.block({b.x - e, b.y - e, b.x + e, b.y + e});
     }
     for (const field::PlacedOpponent& o : scene_.opponents) {
       const double e = opponent_radius() + 1;
