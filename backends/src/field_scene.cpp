@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -309,8 +310,7 @@ class SceneBuilder {
   }
 
   void list_opponent(std::string text) {
-    auto& l = scene_.opponents_listed;
-    if (std::find(l.begin(), l.end(), text) == l.end()) l.push_back(std::move(text));
+    if (opponents_seen_.insert(text).second) scene_.opponents_listed.push_back(std::move(text));
   }
 
   // The opponents a `ppos` needs in its region: `:min` of them, spread
@@ -412,6 +412,7 @@ class SceneBuilder {
   }
 
   Env previous_;
+  std::set<std::string> opponents_seen_;  // what opponents_listed holds
   const geometry::LeagueProfile& league_;
   Env current_;
   Scene scene_;

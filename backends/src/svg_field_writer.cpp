@@ -31,6 +31,7 @@ constexpr double kPad = 10;
 constexpr double kHeaderLine = 18;
 constexpr double kHeader = 3 * kHeaderLine + 4;
 constexpr double kNoteLine = 15;
+constexpr std::size_t kMaxLabels = 300;  // per panel
 constexpr std::string_view kFont = "font-family=\"Helvetica,Arial,sans-serif\"";
 
 std::string num(double v) {
@@ -482,6 +483,14 @@ class Panel {
   // short key there instead, and the legend under the field says what the
   // key stands for.
   void place_labels() {
+    // The placer compares every label with those before it: past a few
+    // hundred (no panel a person reads has that many) the markers' tooltips
+    // name them instead, so that a huge step still draws in linear time.
+    const std::size_t count = scene_.players.size() + scene_.opponents.size() + scene_.arrows.size() + scene_.regions.size();
+    if (count > kMaxLabels) {
+      legend_.push_back(fmt::format("{} labels, too many to place: the markers' tooltips name the players", count));
+      return;
+    }
     field::LabelPlacer placer({kPad, kPad + header_, width_ - kPad, kPad + header_ + field_h_});
     const double r = player_radius();
     for (const field::PlacedPlayer& p : scene_.players) {
