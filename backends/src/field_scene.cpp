@@ -288,7 +288,11 @@ class SceneBuilder {
   void condition(const ir::Condition& c) {
     ir::visit(Overload{[&](const ir::CondAnd& a) { for (const auto& o : a.operands) condition(o); },
                         [&](const ir::CondOr& o) { for (const auto& x : o.operands) condition(x); },
-                        [&](const ir::CondNot& n) { condition(*n.operand); },
+                        [&](const ir::CondNot& n) {
+                          ++negations_;
+                          condition(*n.operand);
+                          --negations_;
+                        },
                         [&](const ir::CondBallPos& b) { region(b.region, RegionUse::condition); },
                         [&](const ir::CondPlayerPos& p) {
                           auto shape = region(p.region, RegionUse::condition);
@@ -329,9 +333,10 @@ class SceneBuilder {
     for (const ir::PlayerRef& who : p.players.items) {
       if (!is_opponent(who)) continue;
       const std::string name = shorttext::player(who);
-      if (min < 1 || !centre) {
-        list_opponent(name + ": " + (max >= 0 ? fmt::format("{}..{}", min, max) : fmt::format("{} or more", min)) + " in " +
-                      where);
+      // Under a `not` the condition says where they are not: listed too.
+      if (min < 1 || !centre || negations_ % 2 == 1) {
+        list_opponent(std::string(negations_ % 2 == 1 ? "not " : "") + name + ": " +
+                      (max >= 0 ? fmt::format("{}..{}", min, max) : fmt::format("{} or more", min)) + " in " + where);
         continue;
       }
       // A fixed opponent is one player; `any opp` stands for `:min` of them.
@@ -413,6 +418,7 @@ class SceneBuilder {
 
   Env previous_;
   std::set<std::string> opponents_seen_;  // what opponents_listed holds
+  int negations_ = 0;                     // `not`s around the condition being read
   const geometry::LeagueProfile& league_;
   Env current_;
   Scene scene_;

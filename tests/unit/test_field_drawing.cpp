@@ -219,3 +219,26 @@ TEST_CASE("every league's markings are drawn to its numbers", "[field]") {
     }
   }
 }
+
+TEST_CASE("opponents a condition places are drawn there; the others are listed", "[field]") {
+  const auto book = read_text(R"((setplay :name opp :players (list (playerRole :roleName a))
+    :steps (seq (step :id 0 :participants (list (at a (pt :x 30 :y 0))) :leadPlayer a
+      :condition (and
+        (ppos :players (player :team opp :number 0) :min 2 :max 3 :region (arc :center (pt :x 40 :y 10) :radius_large 3))
+        (not (ppos :players (player :team opp :number 7) :min 1 :region (regNamed :name their_penalty_box)))
+        (ppos :players (player :team opp :number 0) :max 1 :region (pt :x 20 :y 0)))
+      :transitions (list (finish :directives (do :players a :actions (mark :players (player :team opp :number 9)))))))))");
+  const auto scenes = field::build_scenes(book.setplays.front(), geometry::profile(geometry::League::sim2d));
+  REQUIRE(scenes.size() == 1);
+  const field::Scene& s = scenes[0];
+  // `:min 2` of any opponent: two markers, within the arc.
+  REQUIRE(s.opponents.size() == 2);
+  for (const auto& o : s.opponents) {
+    CHECK(o.name == "any opp");
+    CHECK(std::hypot(o.at.x - 40, o.at.y - 10) <= 3);
+  }
+  CHECK(s.opponents[0].at.x != Approx(s.opponents[1].at.x));
+  const std::vector<std::string> listed = {"not opp #7: 1 or more in their_penalty_box", "any opp: 0..1 in (20,0)",
+                                           "opp #9: marked by a"};
+  CHECK(s.opponents_listed == listed);
+}
