@@ -104,8 +104,9 @@ void lint_paths(LintRun& run, const std::vector<std::string>& inputs, const Chec
                 std::size_t jobs, std::size_t max_errors) {
   SourceManager& sources = run.sources;
   DiagnosticEngine& diagnostics = run.diagnostics;
-  // Loading is sequential (the source manager grows); reading and checking
-  // run in parallel over the loaded files.
+  // Loading is sequential (adding to the source manager is not thread-safe);
+  // reading and checking run in parallel over the loaded files, which never
+  // move once added.
   auto paths = expand_paths(inputs, diagnostics);
   bool io_failed = diagnostics.has_errors();
   std::vector<FileId>& files = run.files;

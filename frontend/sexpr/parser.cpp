@@ -38,7 +38,7 @@ void Parser::advance() {
   }
 }
 
-std::string_view Parser::peek_head() {
+std::string_view Parser::peek_head() const {
   if (tok_.kind != TokenKind::lparen) return {};
   if (!peeked_) peeked_ = lexer_.next();
   if (peeked_->kind == TokenKind::name || (peeked_->kind == TokenKind::op && peeked_->text == "+")) {
@@ -58,7 +58,7 @@ std::string Parser::found() const {
     case TokenKind::keyword: return fmt::format("the keyword `:{}`", tok_.text);
     case TokenKind::op: return fmt::format("`{}`", tok_.text);
     case TokenKind::lparen: {
-      auto head = const_cast<Parser*>(this)->peek_head();
+      auto head = peek_head();
       if (head.empty()) return "`(`";
       Items kind = kind_of_head(head);
       if (kind == Items::none) return fmt::format("`({} ...)`", head);
@@ -70,7 +70,7 @@ std::string Parser::found() const {
 
 std::string Parser::quoted() const {
   if (tok_.kind == TokenKind::lparen) {
-    auto head = const_cast<Parser*>(this)->peek_head();
+    auto head = peek_head();
     return head.empty() ? "`(`" : fmt::format("`({} ...)`", head);
   }
   if (tok_.kind == TokenKind::keyword) return fmt::format("`:{}`", tok_.text);

@@ -73,8 +73,9 @@ class Parser {
   std::uint32_t close_strict(const Form& form, std::string_view what = "argument");
   // Skips the current token, or the whole form if it is `(`.
   void skip_datum();
-  // The head word after the current `(`, without consuming anything.
-  std::string_view peek_head();
+  // The head word after the current `(`, without consuming anything (it fills
+  // the one-token look-ahead, hence const over mutable members).
+  std::string_view peek_head() const;
 
   // A `(` or keyword that does not belong where it stands but fits an
   // enclosing form means `)`s are missing: report, close up to there.
@@ -151,12 +152,12 @@ class Parser {
   bool reopen_for_keyword(const Form& form, SourceRange closing);
   std::optional<std::size_t> enclosing_fit(std::size_t innermost, bool keyword, std::string_view word) const;
 
-  Lexer lexer_;
+  mutable Lexer lexer_;  // peek_head() reads ahead
   FileId file_;
   DiagnosticEngine& diagnostics_;
   ReadOptions options_;
   Token tok_;
-  std::optional<Token> peeked_;
+  mutable std::optional<Token> peeked_;
   std::vector<OpenForm> open_;
   std::size_t close_to_ = static_cast<std::size_t>(-1);  // forms at this index and above are closed
   bool eof_reported_ = false;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,8 @@ class SourceFile {
 };
 
 // Owns every file of a run, so that diagnostics can refer to them by id.
+// A file never moves once added (a deque, not a vector): views into a short
+// text stay valid while other files are added.
 class SourceManager {
  public:
   FileId add(std::string path, std::string text);
@@ -64,7 +67,7 @@ class SourceManager {
   std::size_t size() const { return files_.size(); }
 
  private:
-  std::vector<SourceFile> files_;
+  std::deque<SourceFile> files_;
 };
 
 }  // namespace setplay

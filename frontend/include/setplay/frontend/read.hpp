@@ -20,7 +20,8 @@ inline constexpr std::size_t kDefaultMaxDepth = 256;
 // Larger files are refused: positions are 32-bit byte offsets.
 inline constexpr std::size_t kMaxFileSize = std::size_t{1} << 31;
 
-// The two text syntaxes of the language.
+// The three syntaxes a playbook is read from: s-expressions, XML, and the
+// binary encoding.
 enum class InputFormat : std::uint8_t { sexpr, xml, binary };
 
 // XML when the first byte that is not white space (after a UTF-8 byte order

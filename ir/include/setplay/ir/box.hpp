@@ -14,8 +14,14 @@ class Box {
   Box(T value) : ptr_(std::make_unique<T>(std::move(value))) {}  // NOLINT: implicit by design
   Box(const Box& other) : ptr_(std::make_unique<T>(*other.ptr_)) {}
   Box(Box&&) noexcept = default;
+  // A moved-from Box holds nothing: assigning to it makes a new cell.
   Box& operator=(const Box& other) {
-    if (this != &other) *ptr_ = *other.ptr_;
+    if (this == &other) return *this;
+    if (ptr_) {
+      *ptr_ = *other.ptr_;
+    } else {
+      ptr_ = std::make_unique<T>(*other.ptr_);
+    }
     return *this;
   }
   Box& operator=(Box&&) noexcept = default;

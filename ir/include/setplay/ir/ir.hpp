@@ -3,8 +3,8 @@
 // consumes it. Nodes are plain values; every node a diagnostic can blame
 // carries its source range (byte offsets into the file the playbook came from).
 //
-// Names of roles and parameters stay names here; the semantic resolve pass
-// binds them. A node the reader could only partly build is kept and marked
+// Names of roles and parameters stay names here: nothing binds them; the
+// semantic passes look them up by name in the setplay's declarations. A node the reader could only partly build is kept and marked
 // `has_errors`, so later passes skip it instead of reporting again.
 #pragma once
 

@@ -1,6 +1,7 @@
 // The geometry of IR points and regions that do not depend on the game state
 // or on parameters: literal points, named regions, arcs, triangles,
-// rectangles. Shared by the league checks and the field drawings.
+// rectangles. Used by the league checks (the field drawings evaluate
+// geometry on their own, in backends/src/field_scene.cpp).
 #pragma once
 
 #include <optional>
