@@ -3,17 +3,13 @@
 #include <fmt/format.h>
 
 #include "setplay/ir/number_format.hpp"
+#include "setplay/ir/visit.hpp"
 
 namespace setplay {
 
 namespace {
 
-template <class... F>
-struct Overload : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;
+using ir::Overload;
 
 class Dumper {
  public:

@@ -1,13 +1,10 @@
-// `ir::visit(Overload{[](const A&) {...}, [](const B&) {...}}, v)`.
+// `Overload` for the backends: the one definition lives beside ir::visit.
 #pragma once
+
+#include "setplay/ir/visit.hpp"
 
 namespace setplay {
 
-template <class... F>
-struct Overload : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;
+using ir::Overload;
 
 }  // namespace setplay

@@ -3,17 +3,11 @@
 #include <cmath>
 
 #include "setplay/geometry/regions.hpp"
+#include "setplay/ir/visit.hpp"
 
 namespace setplay::runtime {
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 bool compare(double lhs, ir::CompareOp op, double rhs) {
   switch (op) {
@@ -148,7 +142,7 @@ bool Evaluator::names(const ir::PlayerList& list, PlayerId who) const {
 }
 
 std::optional<geometry::Vec2> Evaluator::point(const ir::Point& p) const {
-  return ir::visit(Overloaded{
+  return ir::visit(ir::Overload{
                        [&](const ir::PtFixed& f) -> std::optional<geometry::Vec2> {
                          auto x = decimal(f.x), y = decimal(f.y);
                          if (!x || !y) return std::nullopt;
@@ -182,7 +176,7 @@ std::optional<geometry::Vec2> Evaluator::point(const ir::Point& p) const {
 
 RegionNow Evaluator::region(const ir::Region& r) const {
   RegionNow out;
-  ir::visit(Overloaded{
+  ir::visit(ir::Overload{
                 [&](const ir::Point& p) {
                   if (auto q = point(p)) {
                     out.kind = RegionNow::Kind::point;
@@ -265,7 +259,7 @@ std::optional<geometry::Vec2> Evaluator::centre(const ir::Region& region) const 
 
 bool Evaluator::holds(const ir::Condition& c) const {
   return ir::visit(
-      Overloaded{
+      ir::Overload{
           [](const ir::CondTrue&) { return true; },
           [](const ir::CondFalse&) { return false; },
           [&](const ir::CondAnd& a) {

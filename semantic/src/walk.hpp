@@ -13,6 +13,7 @@
 #include <string>
 
 #include "setplay/ir/ir.hpp"
+#include "setplay/ir/visit.hpp"
 
 namespace setplay::sema {
 
@@ -62,13 +63,8 @@ class Walker {
 
 };
 
-// For std::visit over the IR's variants.
-template <class... F>
-struct Overload : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;
+// For std::visit over the IR's variants (defined beside ir::visit).
+using ir::Overload;
 
 }  // namespace setplay::sema
 

@@ -1,15 +1,10 @@
 #include "setplay/simulate/behaviour.hpp"
 
+#include "setplay/ir/visit.hpp"
+
 namespace setplay::simulate {
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 bool owns(const World& world, int jersey) {
   const auto o = world.owner();
@@ -35,7 +30,7 @@ bool near(const World& world, int jersey, std::optional<Vec2> target) {
 
 bool SimSkills::done(const ir::Action& action) const {
   const int me = engine_.jersey();
-  return ir::visit(Overloaded{
+  return ir::visit(ir::Overload{
                        [&](const ir::ActPos& a) { return near(world_, me, engine_.centre(a.region, view_)); },
                        [&](const ir::ActBto&) { return !owns(world_, me); },
                        [&](const ir::ActShoot&) { return !owns(world_, me); },
@@ -63,7 +58,7 @@ void act(World& world, const runtime::Engine& engine, const RobotView& view, con
   for (const runtime::Order& order : orders.list()) {
     if (order.negated) continue;
     bool acted = true;
-    ir::visit(Overloaded{
+    ir::visit(ir::Overload{
                   [&](const ir::ActPos& a) {
                     if (auto c = engine.centre(a.region, view)) world.move_towards(me, *c);
                   },

@@ -7,17 +7,13 @@
 #include <fmt/format.h>
 
 #include "ir_generator.hpp"
+#include "setplay/ir/visit.hpp"
 
 namespace setplay::testing {
 
 namespace {
 
-template <class... F>
-struct Overload : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;
+using ir::Overload;
 
 template <typename V>
 void alternatives(std::set<std::string>& out, std::string_view label) {

@@ -35,6 +35,14 @@ decltype(auto) visit(F&& f, Variant&& variant) {
   }, std::forward<Variant>(variant));
 }
 
+// Lambdas as one visitor: `ir::visit(Overload{[](const A&) {...}, [](const B&) {...}}, v)`.
+template <class... F>
+struct Overload : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overload(F...) -> Overload<F...>;
+
 // std::get_if for an alternative that may be boxed: `get_if<Arc>(&region.value)`.
 template <typename T, typename... Ts>
 const T* get_if(const std::variant<Ts...>* variant) {
