@@ -19,7 +19,6 @@ add_library(setplay_frontend
   xml/read_actions.cpp
   xml/read_steps.cpp
   sexpr/lexer.cpp
-  sexpr/forms.cpp
   sexpr/parser.cpp
   sexpr/read_setplay.cpp
   sexpr/read_players.cpp

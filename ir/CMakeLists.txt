@@ -1,4 +1,4 @@
-add_library(setplay_ir src/play_mode.cpp src/names.cpp src/number_format.cpp)
+add_library(setplay_ir src/play_mode.cpp src/names.cpp src/number_format.cpp src/syntax.cpp)
 add_library(setplay::ir ALIAS setplay_ir)
 set_target_properties(setplay_ir PROPERTIES EXPORT_NAME ir OUTPUT_NAME setplay_ir)
 target_include_directories(setplay_ir PUBLIC

@@ -6,11 +6,13 @@
 #include "form_tree.hpp"
 
 #include <span>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "overload.hpp"
 #include "setplay/ir/number_format.hpp"
+#include "setplay/syntax/forms.hpp"
 
 namespace setplay::writer {
 
@@ -29,6 +31,14 @@ Node form(std::string_view head, SourceRange range = {}) {
   n.is_form = true;
   n.text = std::string(head);
   n.range = range;
+  return n;
+}
+
+// A form named by its row in the language table, in both spellings.
+Node form(syntax::FormId id, SourceRange range = {}) {
+  const syntax::Form& row = syntax::form(id);
+  Node n = form(row.head, range);
+  if (row.xml != row.head) n.xml_head = row.xml;
   return n;
 }
 
@@ -137,8 +147,7 @@ Node point(const ir::Point& p) {
                                return n;
                              },
                              [&](const ir::PtSum& s) {
-                               Node n = form("+", p.range);
-                               n.xml_head = "sum";
+                               Node n = form(syntax::FormId::pt_sum, p.range);
                                item(n, point(*s.lhs));
                                item(n, point(*s.rhs));
                                return n;
@@ -205,6 +214,8 @@ Node players_action(std::string_view head, const ir::PlayerList& pl, SourceRange
   return f;
 }
 
+constexpr auto kActionHeads = syntax::own_heads<syntax::Kind::action>();
+
 Node action(const ir::Action& a) {
   const SourceRange at = a.range;
   Node n = ir::visit(
@@ -232,12 +243,11 @@ Node action(const ir::Action& a) {
                [&](const ir::ActOline& x) { return region_action("oline", x.region, at); },
                [&](const ir::ActClear& x) { return region_action("clear", x.region, at); },
                [&](const ir::ActDribble& x) { return region_action("dribble", x.region, at); },
-               [&](const ir::ActShoot&) { return form("shoot", at); },
-               [&](const ir::ActHold&) { return form("hold", at); },
-               [&](const ir::ActIntercept&) { return form("intercept", at); },
-               [&](const ir::ActStop&) { return form("stop", at); },
-               [&](const ir::ActMarkGoal&) { return form("markGoal", at); },
-               [&](const ir::ActReceiveBall&) { return form("receiveBall", at); },
+               // shoot, hold, intercept, stop, markGoal, receiveBall: the head alone,
+               // the table's row at the variant's index.
+               [&](const auto& x) -> Node requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
+                 return form(kActionHeads[a.value.index()], at);
+               },
                [&](const ir::ActTackle& x) { return players_action("tackle", x.players, at); },
                [&](const ir::ActAttentionTo& x) {
                  Node f = form("attentionTo", at);
@@ -277,11 +287,15 @@ Node comparison(std::string_view head, const ir::Comparison& cmp, SourceRange ra
   return f;
 }
 
+constexpr auto kConditionHeads = syntax::own_heads<syntax::Kind::condition>();
+
 Node condition(const ir::Condition& c) {
   const SourceRange at = c.range;
   Node n = ir::visit(
-      Overload{[&](const ir::CondTrue&) { return form("true", at); },
-               [&](const ir::CondFalse&) { return form("false", at); },
+      Overload{// true, false: the head alone, the table's row at the variant's index.
+               [&](const auto& x) -> Node requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
+                 return form(kConditionHeads[c.value.index()], at);
+               },
                [&](const ir::CondAnd& x) { return operands("and", x.operands, at); },
                [&](const ir::CondOr& x) { return operands("or", x.operands, at); },
                [&](const ir::CondNot& x) {

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -26,6 +27,7 @@
 #include "setplay/embedded/format.hpp"
 #include "setplay/frontend/read_binary.hpp"
 #include "setplay/ir/number_format.hpp"
+#include "setplay/syntax/forms.hpp"
 
 namespace setplay::binary {
 
@@ -66,13 +68,16 @@ bool is_free_text(std::string_view s) {
 // The heads, in the order of the IR's variants, for `dump`.
 constexpr std::string_view kPointNames[] = {"pt :x :y", "pt ball", "pt :player", "ptRel", "+", "parameter"};
 constexpr std::string_view kRegionNames[] = {"point", "regNamed", "arc", "triang", "rec", "parameter"};
-constexpr std::string_view kActionNames[] = {"pos", "bto", "mark", "markl", "oline", "clear", "dribble", "shoot",
-                                             "hold", "intercept", "stop", "markGoal", "receiveBall", "tackle",
-                                             "attentionTo", "moveToOffSideLine", "seq"};
-constexpr std::string_view kConditionNames[] = {"true", "false", "and", "or", "not", "playm", "bpos", "ppos",
-                                                "bowner", "canShoot", "canPassPl", "canPassReg",
-                                                "nearOffsideLine", "time", "our_goals", "opp_goals", "goal_diff"};
-constexpr std::string_view kTransitionNames[] = {"nextStep", "finish", "abort"};
+// Actions, conditions and transitions come from the language table, whose
+// rows stand in variant order (checked in ir/src/syntax.cpp and here).
+constexpr auto kActionNames = syntax::own_heads<syntax::Kind::action>();
+constexpr auto kConditionNames = syntax::own_heads<syntax::Kind::condition>();
+constexpr auto kTransitionNames = syntax::own_heads<syntax::Kind::transition>();
+static_assert(std::size(kPointNames) == std::variant_size_v<decltype(ir::Point::value)>);
+static_assert(std::size(kRegionNames) == std::variant_size_v<decltype(ir::Region::value)>);
+static_assert(kActionNames.size() == std::variant_size_v<decltype(ir::Action::value)>);
+static_assert(kConditionNames.size() == std::variant_size_v<decltype(ir::Condition::value)>);
+static_assert(kTransitionNames.size() == std::variant_size_v<decltype(ir::Transition::value)>);
 
 std::int64_t unzigzag(std::uint64_t v) {
   return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);

@@ -17,10 +17,11 @@
 
 namespace setplay::sexpr {
 
-struct KeySpec {
-  std::string_view name;
-  bool required = false;
-};
+// A keyword's row in the language table (its XML spelling is not read here).
+using KeySpec = syntax::Key;
+using syntax::FormId;
+// A form's keys in the s-expression syntax (setplay/syntax/forms.def).
+constexpr std::span<const KeySpec> keys_of(FormId id) { return syntax::keys(id, syntax::Syntax::sexpr); }
 
 class Parser {
  public:

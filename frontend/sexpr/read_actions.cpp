@@ -6,15 +6,6 @@
 
 namespace setplay::sexpr {
 
-namespace {
-constexpr KeySpec kRegionKeys[] = {{"region", true}};
-constexpr KeySpec kPlayersKeys[] = {{"players", true}};
-constexpr KeySpec kBtoKeys[] = {{"region", false}, {"players", false}, {"type", false}};
-constexpr KeySpec kMarkLineKeys[] = {{"region", false}, {"players", false}};
-constexpr KeySpec kAttentionKeys[] = {{"region", false}, {"object", false}};
-constexpr KeySpec kOffsideKeys[] = {{"y", true}};
-}  // namespace
-
 std::optional<ir::Action> Parser::action() {
   ir::Action act;
   act.comments = take_comments();
@@ -51,9 +42,9 @@ std::optional<ir::Action> Parser::action() {
     return act;
   }
   if (assemble::is_region_action(h)) {
-    auto form = open(Items::none, kRegionKeys);
+    auto form = open(Items::none, keys_of(FormId::pos));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kRegionKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::pos));
     std::optional<ir::Region> r;
     while (args.next()) r = region();
     act.range = form->range(args.finish());
@@ -62,9 +53,9 @@ std::optional<ir::Action> Parser::action() {
     return act;
   }
   if (assemble::is_players_action(h)) {
-    auto form = open(Items::none, kPlayersKeys);
+    auto form = open(Items::none, keys_of(FormId::mark));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kPlayersKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::mark));
     std::optional<ir::PlayerList> players;
     while (args.next()) players = player_list(":players");
     act.range = form->range(args.finish());
@@ -73,9 +64,9 @@ std::optional<ir::Action> Parser::action() {
     return act;
   }
   if (h == "moveToOffSideLine") {
-    auto form = open(Items::none, kOffsideKeys);
+    auto form = open(Items::none, keys_of(FormId::move_to_offside_line));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kOffsideKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::move_to_offside_line));
     std::optional<ir::DecimalValue> y;
     while (args.next()) y = decimal("`:y`");
     act.range = form->range(args.finish());
@@ -85,9 +76,9 @@ std::optional<ir::Action> Parser::action() {
   }
 
   // bto, markl, attentionTo: exactly one of two targets.
-  std::span<const KeySpec> keys = h == "bto" ? std::span<const KeySpec>(kBtoKeys)
-                                  : h == "markl" ? std::span<const KeySpec>(kMarkLineKeys)
-                                                 : std::span<const KeySpec>(kAttentionKeys);
+  std::span<const KeySpec> keys = h == "bto" ? std::span<const KeySpec>(keys_of(FormId::bto))
+                                  : h == "markl" ? std::span<const KeySpec>(keys_of(FormId::markl))
+                                                 : std::span<const KeySpec>(keys_of(FormId::attention_to));
   auto form = open(Items::none, keys);
   if (!form) return std::nullopt;
   KeywordArgs args(*this, *form, keys);

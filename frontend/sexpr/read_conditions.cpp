@@ -7,13 +7,6 @@
 
 namespace setplay::sexpr {
 
-namespace {
-constexpr KeySpec kRegionKeys[] = {{"region", true}};
-constexpr KeySpec kPposKeys[] = {{"players", true}, {"min", false}, {"max", false}, {"region", true}};
-constexpr KeySpec kPlayersKeys[] = {{"players", true}};
-constexpr KeySpec kFromToKeys[] = {{"from", true}, {"to", true}};
-}  // namespace
-
 std::optional<ir::Condition> Parser::condition() {
   ir::Condition cond;
   cond.comments = take_comments();
@@ -122,9 +115,9 @@ std::optional<ir::Condition> Parser::condition() {
     return cond;
   }
   if (h == "bpos") {
-    auto form = open(Items::none, kRegionKeys);
+    auto form = open(Items::none, keys_of(FormId::bpos));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kRegionKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::bpos));
     std::optional<ir::Region> region_value;
     while (args.next()) region_value = region();
     cond.range = form->range(args.finish());
@@ -133,9 +126,9 @@ std::optional<ir::Condition> Parser::condition() {
     return cond;
   }
   if (h == "ppos") {
-    auto form = open(Items::none, kPposKeys);
+    auto form = open(Items::none, keys_of(FormId::ppos));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kPposKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::ppos));
     ir::CondPlayerPos ppos;
     bool ok = true;
     while (auto key = args.next()) {
@@ -161,9 +154,9 @@ std::optional<ir::Condition> Parser::condition() {
     return cond;
   }
   if (assemble::is_players_condition(h)) {
-    auto form = open(Items::none, kPlayersKeys);
+    auto form = open(Items::none, keys_of(FormId::bowner));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kPlayersKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::bowner));
     std::optional<ir::PlayerList> players;
     while (args.next()) players = player_list(":players");
     cond.range = form->range(args.finish());
@@ -173,9 +166,9 @@ std::optional<ir::Condition> Parser::condition() {
   }
   // canPassPl / canPassReg
   const bool to_region = h == "canPassReg";
-  auto form = open(Items::none, kFromToKeys);
+  auto form = open(Items::none, keys_of(FormId::can_pass_pl));
   if (!form) return std::nullopt;
-  KeywordArgs args(*this, *form, kFromToKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::can_pass_pl));
   std::optional<ir::PlayerList> from, to_players;
   std::optional<ir::Region> to_reg;
   while (auto key = args.next()) {

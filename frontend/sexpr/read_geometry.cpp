@@ -6,20 +6,11 @@
 
 namespace setplay::sexpr {
 
-namespace {
-constexpr KeySpec kNameKeys[] = {{"name", true}};
-constexpr KeySpec kPtKeys[] = {{"x", false}, {"y", false}, {"player", false}};
-constexpr KeySpec kPtRelKeys[] = {{"x", true}, {"y", true}, {"pt", true}};
-constexpr KeySpec kArcKeys[] = {{"center", true},      {"radius_small", false}, {"radius_large", true},
-                                {"angle_begin", false}, {"angle_span", false}};
-constexpr KeySpec kPointsKeys[] = {{"points", true}};
-}  // namespace
-
 // `(decimal :name N)` and its siblings, at the `(`.
 static std::optional<ir::ParamRef> param_form(Parser& p, ir::ParamType type) {
-  auto form = p.open(Items::none, kNameKeys);
+  auto form = p.open(Items::none, keys_of(FormId::reg_named));
   if (!form) return std::nullopt;
-  KeywordArgs args(p, *form, kNameKeys);
+  KeywordArgs args(p, *form, keys_of(FormId::reg_named));
   std::optional<std::string> name;
   while (args.next()) name = p.name_value("a parameter name");
   SourceRange range = form->range(args.finish());
@@ -104,9 +95,9 @@ std::optional<ir::Point> Parser::point() {
     return ir::Point{ir::PtSum{std::move(*lhs), std::move(*rhs)}, range};
   }
   if (*head == "ptRel") {
-    auto form = open(Items::none, kPtRelKeys);
+    auto form = open(Items::none, keys_of(FormId::pt_rel));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kPtRelKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::pt_rel));
     std::optional<ir::DecimalValue> x, y;
     std::optional<ir::Point> base;
     while (auto key = args.next()) {
@@ -119,7 +110,7 @@ std::optional<ir::Point> Parser::point() {
     return ir::Point{ir::PtRel{std::move(*x), std::move(*y), std::move(*base)}, range};
   }
   // (pt ball) | (pt :x D :y D) | (pt :player REF)
-  auto form = open(Items::none, kPtKeys);
+  auto form = open(Items::none, keys_of(FormId::pt));
   if (!form) return std::nullopt;
   if (kind() == TokenKind::name && tok().text == "ball") {
     advance();
@@ -132,7 +123,7 @@ std::optional<ir::Point> Parser::point() {
     SourceRange range = form->range(close_strict(*form));
     return ir::Point{ir::PtBall{}, range};
   }
-  KeywordArgs args(*this, *form, kPtKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::pt));
   std::optional<ir::DecimalValue> x, y;
   std::optional<ir::PlayerRef> player;
   while (auto key = args.next()) {
@@ -183,9 +174,9 @@ std::optional<ir::Region> Parser::region() {
     return ir::Region{std::move(*ref), range};
   }
   if (*head == "regNamed") {
-    auto form = open(Items::none, kNameKeys);
+    auto form = open(Items::none, keys_of(FormId::reg_named));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kNameKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::reg_named));
     std::optional<std::string> name;
     SourceRange name_range;
     while (args.next()) {
@@ -197,9 +188,9 @@ std::optional<ir::Region> Parser::region() {
     return ir::Region{ir::RegNamed{*name, name_range}, range};
   }
   if (*head == "arc") {
-    auto form = open(Items::none, kArcKeys);
+    auto form = open(Items::none, keys_of(FormId::arc));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kArcKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::arc));
     std::optional<ir::Point> center;
     std::optional<ir::DecimalValue> values[4];
     bool ok = true;
@@ -222,10 +213,10 @@ std::optional<ir::Region> Parser::region() {
   }
   // triang / rec: `:points (list P...)` with a fixed count
   const std::size_t want = *head == "triang" ? 3 : 2;
-  auto form = open(Items::none, kPointsKeys);
+  auto form = open(Items::none, keys_of(FormId::triang));
   if (!form) return std::nullopt;
   std::string_view shape = form->head;
-  KeywordArgs args(*this, *form, kPointsKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::triang));
   std::vector<ir::Point> points;
   bool ok = true;
   while (args.next()) {

@@ -4,11 +4,6 @@
 
 namespace setplay::sexpr {
 
-namespace {
-constexpr KeySpec kPlayerRoleKeys[] = {{"roleName", true}};
-constexpr KeySpec kPlayerKeys[] = {{"team", true}, {"number", true}};
-}  // namespace
-
 std::optional<ir::PlayerRef> Parser::player_ref(bool in_players_list) {
   (void)in_players_list;  // bare names in `:players` are a semantic error, not a syntax one
   SourceRange start = tok().range;
@@ -25,18 +20,18 @@ std::optional<ir::PlayerRef> Parser::player_ref(bool in_players_list) {
   auto head = expect_form(Items::player);
   if (!head) return std::nullopt;
   if (*head == "playerRole") {
-    auto form = open(Items::none, kPlayerRoleKeys);
+    auto form = open(Items::none, keys_of(FormId::player_role));
     if (!form) return std::nullopt;
-    KeywordArgs args(*this, *form, kPlayerRoleKeys);
+    KeywordArgs args(*this, *form, keys_of(FormId::player_role));
     std::optional<std::string> name;
     while (args.next()) name = name_value("`:roleName`");
     SourceRange range = form->range(args.finish());
     if (!name) return std::nullopt;
     return ir::PlayerRef{ir::RoleRef{*name, false, range}, range};
   }
-  auto form = open(Items::none, kPlayerKeys);
+  auto form = open(Items::none, keys_of(FormId::player));
   if (!form) return std::nullopt;
-  KeywordArgs args(*this, *form, kPlayerKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::player));
   std::optional<ir::Team> team;
   std::optional<ir::Integer> number;
   bool ok = true;

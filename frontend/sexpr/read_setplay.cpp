@@ -5,12 +5,6 @@
 namespace setplay::sexpr {
 
 namespace {
-constexpr KeySpec kSetplayKeys[] = {
-    {"name", true},        {"id", false},      {"invertible", false},
-    {"version", false},    {"comment", false}, {"parameters", false},
-    {"players", true},     {"abortCond", false}, {"steps", true},
-};
-constexpr KeySpec kParameterKeys[] = {{"name", true}};
 
 std::optional<ir::ParamType> param_type(std::string_view head) {
   if (head == "integer") return ir::ParamType::integer;
@@ -28,9 +22,9 @@ std::optional<ir::Parameter> Parser::parameter() {
   auto head = expect_form(Items::parameter);
   if (!head) return std::nullopt;
   param.type = *param_type(*head);
-  auto form = open(Items::none, kParameterKeys);
+  auto form = open(Items::none, keys_of(FormId::param_integer));
   if (!form) return std::nullopt;
-  KeywordArgs args(*this, *form, kParameterKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::param_integer));
   bool ok = true;
   while (args.next()) {
     param.name_range = tok().range;
@@ -51,9 +45,9 @@ std::optional<ir::Setplay> Parser::setplay() {
   sp.comments = take_comments();
   CommentSink sink(*this, sp.comments);
   std::size_t errors_before = error_count();
-  auto form = open(Items::none, kSetplayKeys);
+  auto form = open(Items::none, keys_of(FormId::setplay));
   if (!form) return std::nullopt;
-  KeywordArgs args(*this, *form, kSetplayKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::setplay));
   while (auto key = args.next()) {
     switch (*key) {
       case 0:

@@ -4,15 +4,6 @@
 
 namespace setplay::sexpr {
 
-namespace {
-constexpr KeySpec kStepKeys[] = {{"id", true},         {"waitTime", false},    {"abortTime", false},
-                                 {"participants", true}, {"condition", false}, {"leadPlayer", true},
-                                 {"transitions", true}};
-constexpr KeySpec kNextStepKeys[] = {{"id", true}, {"condition", false}, {"directives", false}};
-constexpr KeySpec kEndKeys[] = {{"condition", false}, {"directives", false}};
-constexpr KeySpec kDirectiveKeys[] = {{"players", true}, {"actions", true}};
-}  // namespace
-
 std::optional<ir::Directive> Parser::directive() {
   ir::Directive d;
   d.comments = take_comments();
@@ -20,9 +11,9 @@ std::optional<ir::Directive> Parser::directive() {
   auto head = expect_form(Items::directive);
   if (!head) return std::nullopt;
   d.negated = *head == "dont";
-  auto form = open(Items::none, kDirectiveKeys);
+  auto form = open(Items::none, keys_of(FormId::do_));
   if (!form) return std::nullopt;
-  KeywordArgs args(*this, *form, kDirectiveKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::do_));
   bool ok = true;
   while (auto key = args.next()) {
     if (*key == 0) {
@@ -61,7 +52,7 @@ std::optional<ir::Transition> Parser::transition() {
   auto head = expect_form(Items::transition);
   if (!head) return std::nullopt;
   const bool next = *head == "nextStep";
-  std::span<const KeySpec> keys = next ? std::span<const KeySpec>(kNextStepKeys) : kEndKeys;
+  std::span<const KeySpec> keys = next ? std::span<const KeySpec>(keys_of(FormId::next_step)) : keys_of(FormId::finish);
   auto form = open(Items::none, keys);
   if (!form) return std::nullopt;
   KeywordArgs args(*this, *form, keys);
@@ -140,9 +131,9 @@ std::optional<ir::Step> Parser::step() {
   std::size_t errors_before = error_count();
   auto head = expect_form(Items::step);
   if (!head) return std::nullopt;
-  auto form = open(Items::none, kStepKeys);
+  auto form = open(Items::none, keys_of(FormId::step));
   if (!form) return std::nullopt;
-  KeywordArgs args(*this, *form, kStepKeys);
+  KeywordArgs args(*this, *form, keys_of(FormId::step));
   while (auto key = args.next()) {
     switch (*key) {
       case 0:

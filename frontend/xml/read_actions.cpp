@@ -4,17 +4,6 @@
 
 namespace setplay::xml {
 
-namespace {
-constexpr XKey kRegionKeys[] = {{"region", KeyAs::element, true}};
-constexpr XKey kPlayersKeys[] = {{"players", KeyAs::element, true}};
-constexpr XKey kBtoKeys[] = {{"region", KeyAs::element, false},
-                             {"players", KeyAs::element, false},
-                             {"type", KeyAs::attribute, false}};
-constexpr XKey kMarkLineKeys[] = {{"region", KeyAs::element, false}, {"players", KeyAs::element, false}};
-constexpr XKey kAttentionKeys[] = {{"region", KeyAs::element, false}, {"object", KeyAs::element, false}};
-constexpr XKey kOffsideKeys[] = {{"y", KeyAs::either, true}};
-}  // namespace
-
 std::optional<ir::Action> Reader::action(const XMLElement* e) {
   ir::Action act;
   act.comments = take_comments();
@@ -50,7 +39,7 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
     return act;
   }
   if (assemble::is_region_action(h)) {
-    XmlArgs args(*this, e, kRegionKeys);
+    XmlArgs args(*this, e, keys_of(FormId::pos));
     std::optional<ir::Region> r;
     while (args.next()) r = region_in(args.element());
     if (!args.finish() || !r) return std::nullopt;
@@ -58,7 +47,7 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
     return act;
   }
   if (assemble::is_players_action(h)) {
-    XmlArgs args(*this, e, kPlayersKeys);
+    XmlArgs args(*this, e, keys_of(FormId::mark));
     std::optional<ir::PlayerList> players;
     while (args.next()) players = player_list(args.element());
     if (!args.finish() || !players) return std::nullopt;
@@ -66,7 +55,7 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
     return act;
   }
   if (h == "moveToOffSideLine") {
-    XmlArgs args(*this, e, kOffsideKeys);
+    XmlArgs args(*this, e, keys_of(FormId::move_to_offside_line));
     std::optional<ir::DecimalValue> y;
     while (args.next()) y = decimal(e, args.attribute(), args.element(), "`y`");
     if (!args.finish() || !y) return std::nullopt;
@@ -75,9 +64,9 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
   }
 
   // bto, markl, attentionTo: exactly one of two targets.
-  std::span<const XKey> keys = h == "bto" ? std::span<const XKey>(kBtoKeys)
-                               : h == "markl" ? std::span<const XKey>(kMarkLineKeys)
-                                              : std::span<const XKey>(kAttentionKeys);
+  std::span<const XKey> keys = h == "bto" ? std::span<const XKey>(keys_of(FormId::bto))
+                               : h == "markl" ? std::span<const XKey>(keys_of(FormId::markl))
+                                              : std::span<const XKey>(keys_of(FormId::attention_to));
   XmlArgs args(*this, e, keys);
   std::optional<ir::Region> r;
   std::optional<ir::PlayerList> players;

@@ -6,15 +6,6 @@
 namespace setplay::xml {
 
 namespace {
-constexpr XKey kRegionKeys[] = {{"region", KeyAs::element, true}};
-constexpr XKey kPposKeys[] = {{"players", KeyAs::element, true},
-                              {"min", KeyAs::either, false},
-                              {"max", KeyAs::either, false},
-                              {"region", KeyAs::element, true}};
-constexpr XKey kPlayersKeys[] = {{"players", KeyAs::element, true}};
-constexpr XKey kFromToKeys[] = {{"from", KeyAs::element, true}, {"to", KeyAs::element, true}};
-constexpr XKey kPlaymKeys[] = {{"mode", KeyAs::attribute, true}};
-constexpr XKey kComparisonKeys[] = {{"op", KeyAs::attribute, true}, {"value", KeyAs::attribute, true}};
 
 // A fix-it replaces attribute text, where `<` must be a character reference
 // (and `>` is written as one, as the XML writer does).
@@ -80,7 +71,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     return cond;
   }
   if (h == "playm") {
-    XmlArgs args(*this, e, kPlaymKeys);
+    XmlArgs args(*this, e, keys_of(FormId::playm));
     std::optional<ir::PlayMode> mode;
     SourceRange mode_range;
     while (args.next()) {
@@ -102,7 +93,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     return cond;
   }
   if (assemble::is_comparison_condition(h)) {
-    XmlArgs args(*this, e, kComparisonKeys);
+    XmlArgs args(*this, e, keys_of(FormId::time));
     ir::Comparison cmp;
     bool ok = true;
     while (auto key = args.next()) {
@@ -136,7 +127,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     return cond;
   }
   if (h == "bpos") {
-    XmlArgs args(*this, e, kRegionKeys);
+    XmlArgs args(*this, e, keys_of(FormId::bpos));
     std::optional<ir::Region> r;
     while (args.next()) r = region_in(args.element());
     if (!args.finish() || !r) return std::nullopt;
@@ -144,7 +135,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     return cond;
   }
   if (h == "ppos") {
-    XmlArgs args(*this, e, kPposKeys);
+    XmlArgs args(*this, e, keys_of(FormId::ppos));
     ir::CondPlayerPos ppos;
     bool ok = true;
     while (auto key = args.next()) {
@@ -175,7 +166,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
     return cond;
   }
   if (assemble::is_players_condition(h)) {
-    XmlArgs args(*this, e, kPlayersKeys);
+    XmlArgs args(*this, e, keys_of(FormId::bowner));
     std::optional<ir::PlayerList> players;
     while (args.next()) players = player_list(args.element());
     if (!args.finish() || !players) return std::nullopt;
@@ -184,7 +175,7 @@ std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
   }
   // canPassPl / canPassReg
   const bool to_region = h == "canPassReg";
-  XmlArgs args(*this, e, kFromToKeys);
+  XmlArgs args(*this, e, keys_of(FormId::can_pass_pl));
   std::optional<ir::PlayerList> from, to_players;
   std::optional<ir::Region> to_region_value;
   while (auto key = args.next()) {

@@ -3,21 +3,6 @@
 
 namespace setplay::xml {
 
-namespace {
-constexpr XKey kPtKeys[] = {{"x", KeyAs::either, false},
-                            {"y", KeyAs::either, false},
-                            {"player", KeyAs::element, false},
-                            {"ball", KeyAs::element, false}};
-constexpr XKey kPtRelKeys[] = {{"x", KeyAs::either, true}, {"y", KeyAs::either, true}, {"pt", KeyAs::element, true}};
-constexpr XKey kNameKeys[] = {{"name", KeyAs::attribute, true}};
-constexpr XKey kArcKeys[] = {{"center", KeyAs::element, true},
-                             {"radius_small", KeyAs::either, false},
-                             {"radius_large", KeyAs::either, true},
-                             {"angle_begin", KeyAs::either, false},
-                             {"angle_span", KeyAs::either, false}};
-constexpr XKey kPointsKeys[] = {{"points", KeyAs::element, true}};
-}  // namespace
-
 std::optional<ir::Point> Reader::point_in(const XMLElement* holder) {
   std::optional<ir::Point> out;
   one(holder, [&](const XMLElement* v) {
@@ -75,7 +60,7 @@ std::optional<ir::Point> Reader::point(const XMLElement* e) {
     return ir::Point{ir::PtSum{std::move(*lhs), std::move(*rhs)}, at};
   }
   if (name == "ptRel") {
-    XmlArgs args(*this, e, kPtRelKeys);
+    XmlArgs args(*this, e, keys_of(FormId::pt_rel));
     std::optional<ir::DecimalValue> x, y;
     std::optional<ir::Point> base;
     while (auto key = args.next()) {
@@ -87,7 +72,7 @@ std::optional<ir::Point> Reader::point(const XMLElement* e) {
     return ir::Point{ir::PtRel{std::move(*x), std::move(*y), std::move(*base)}, at};
   }
   // <pt x y/> | <pt><ball/></pt> | <pt><player>REF</player></pt>
-  XmlArgs args(*this, e, kPtKeys);
+  XmlArgs args(*this, e, keys_of(FormId::pt));
   std::optional<ir::DecimalValue> x, y;
   std::optional<ir::PlayerRef> player;
   bool ok = true;
@@ -151,7 +136,7 @@ std::optional<ir::Region> Reader::region(const XMLElement* e) {
     return ir::Region{std::move(*p), at};
   }
   if (name == "regNamed") {
-    XmlArgs args(*this, e, kNameKeys);
+    XmlArgs args(*this, e, keys_of(FormId::reg_named));
     std::optional<std::string> region_name;
     SourceRange name_range;
     while (args.next()) {
@@ -162,7 +147,7 @@ std::optional<ir::Region> Reader::region(const XMLElement* e) {
     return ir::Region{ir::RegNamed{*region_name, name_range}, at};
   }
   if (name == "arc") {
-    XmlArgs args(*this, e, kArcKeys);
+    XmlArgs args(*this, e, keys_of(FormId::arc));
     std::optional<ir::Point> center;
     std::optional<ir::DecimalValue> values[4];
     bool ok = true;
@@ -183,7 +168,7 @@ std::optional<ir::Region> Reader::region(const XMLElement* e) {
   }
   // triang / rec: `<points>` with a fixed count
   const std::size_t want = name == "triang" ? 3 : 2;
-  XmlArgs args(*this, e, kPointsKeys);
+  XmlArgs args(*this, e, keys_of(FormId::triang));
   std::vector<ir::Point> points;
   bool ok = true;
   while (args.next()) {

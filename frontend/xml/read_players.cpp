@@ -4,11 +4,6 @@
 
 namespace setplay::xml {
 
-namespace {
-constexpr XKey kRoleKeys[] = {{"roleName", KeyAs::attribute, true}};
-constexpr XKey kPlayerKeys[] = {{"team", KeyAs::attribute, true}, {"number", KeyAs::attribute, true}};
-}  // namespace
-
 // `declaring`: inside `<players>` of a setplay, where the s-expression form
 // `(playerRole :roleName R)` declares; elsewhere a role is a bare name.
 std::optional<ir::PlayerRef> Reader::player_ref(const XMLElement* e, bool declaring) {
@@ -20,13 +15,13 @@ std::optional<ir::PlayerRef> Reader::player_ref(const XMLElement* e, bool declar
   }
   SourceRange at = range(e);
   if (name == "playerRole") {
-    XmlArgs args(*this, e, kRoleKeys);
+    XmlArgs args(*this, e, keys_of(FormId::player_role));
     std::optional<std::string> role;
     while (args.next()) role = name_value(e, args.attribute(), "`roleName`");
     if (!args.finish() || !role) return std::nullopt;
     return ir::PlayerRef{ir::RoleRef{*role, !declaring, at}, at};
   }
-  XmlArgs args(*this, e, kPlayerKeys);
+  XmlArgs args(*this, e, keys_of(FormId::player));
   std::optional<ir::Team> team;
   std::optional<ir::Integer> number;
   bool ok = true;

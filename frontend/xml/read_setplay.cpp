@@ -5,12 +5,6 @@
 namespace setplay::xml {
 
 namespace {
-constexpr XKey kSetplayKeys[] = {
-    {"name", KeyAs::attribute, true},     {"id", KeyAs::attribute, false},       {"invertible", KeyAs::attribute, false},
-    {"version", KeyAs::attribute, false}, {"comment", KeyAs::element, false},    {"parameters", KeyAs::element, false},
-    {"players", KeyAs::element, true},    {"abortCond", KeyAs::element, false},  {"steps", KeyAs::element, true},
-};
-constexpr XKey kParameterKeys[] = {{"name", KeyAs::attribute, true}};
 
 std::optional<ir::ParamType> param_type(std::string_view head) {
   if (head == "integer") return ir::ParamType::integer;
@@ -46,7 +40,7 @@ std::optional<ir::Parameter> Reader::parameter(const XMLElement* e) {
   }
   param.type = *type;
   param.range = range(e);
-  XmlArgs args(*this, e, kParameterKeys);
+  XmlArgs args(*this, e, keys_of(FormId::param_integer));
   std::optional<std::string> name;
   while (args.next()) {
     param.name_range = loc_value(e, args.attribute()).range;
@@ -63,7 +57,7 @@ std::optional<ir::Setplay> Reader::setplay(const XMLElement* e) {
   CommentSink sink(*this, sp.comments);
   std::size_t errors_before = error_count();
   sp.range = range(e);
-  XmlArgs args(*this, e, kSetplayKeys);
+  XmlArgs args(*this, e, keys_of(FormId::setplay));
   while (auto key = args.next()) {
     const XMLAttribute* a = args.attribute();
     const XMLElement* holder = args.element();

@@ -4,17 +4,6 @@
 
 namespace setplay::xml {
 
-namespace {
-constexpr XKey kStepKeys[] = {{"id", KeyAs::attribute, true},          {"waitTime", KeyAs::attribute, false},
-                              {"abortTime", KeyAs::attribute, false},  {"participants", KeyAs::element, true},
-                              {"condition", KeyAs::element, false},    {"leadPlayer", KeyAs::element, true},
-                              {"transitions", KeyAs::element, true}};
-constexpr XKey kNextStepKeys[] = {
-    {"id", KeyAs::attribute, true}, {"condition", KeyAs::element, false}, {"directives", KeyAs::element, false}};
-constexpr XKey kEndKeys[] = {{"condition", KeyAs::element, false}, {"directives", KeyAs::element, false}};
-constexpr XKey kDirectiveKeys[] = {{"players", KeyAs::element, true}, {"actions", KeyAs::element, true}};
-}  // namespace
-
 std::optional<ir::Directive> Reader::directive(const XMLElement* e) {
   ir::Directive d;
   d.comments = take_comments();
@@ -26,7 +15,7 @@ std::optional<ir::Directive> Reader::directive(const XMLElement* e) {
   }
   d.negated = h == "dont";
   d.range = range(e);
-  XmlArgs args(*this, e, kDirectiveKeys);
+  XmlArgs args(*this, e, keys_of(FormId::do_));
   bool ok = true;
   while (auto key = args.next()) {
     if (*key == 0) {
@@ -57,7 +46,7 @@ std::optional<ir::Transition> Reader::transition(const XMLElement* e) {
   }
   t.range = range(e);
   const bool next = h == "nextStep";
-  std::span<const XKey> keys = next ? std::span<const XKey>(kNextStepKeys) : std::span<const XKey>(kEndKeys);
+  std::span<const XKey> keys = next ? std::span<const XKey>(keys_of(FormId::next_step)) : std::span<const XKey>(keys_of(FormId::finish));
   XmlArgs args(*this, e, keys);
   std::optional<ir::Integer> target;
   std::optional<ir::Condition> cond;
@@ -145,7 +134,7 @@ std::optional<ir::Step> Reader::step(const XMLElement* e) {
     return std::nullopt;
   }
   s.range = range(e);
-  XmlArgs args(*this, e, kStepKeys);
+  XmlArgs args(*this, e, keys_of(FormId::step));
   while (auto key = args.next()) {
     const XMLAttribute* a = args.attribute();
     const XMLElement* holder = args.element();

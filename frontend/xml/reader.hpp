@@ -17,6 +17,8 @@
 #include "prescan.hpp"
 #include "xml_text.hpp"
 #include "setplay/frontend/read.hpp"
+#include "setplay/syntax/forms.hpp"
+#include "setplay/syntax/xml.hpp"
 
 namespace setplay::xml {
 
@@ -24,23 +26,19 @@ using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
-inline constexpr std::string_view kNamespace = "urn:setplaytool:setplay";
-inline constexpr std::string_view kFormatVersion = "1";
+using syntax::kNamespace;
+using syntax::kFormatVersion;
 
-// What a keyword may be written as: an attribute (a word or a number), an
-// element holding a form, or either (numbers and bare parameter names as an
-// attribute, the inline parameter form as an element).
-enum class KeyAs : std::uint8_t { attribute, element, either };
-
-struct XKey {
-  std::string_view name;
-  KeyAs as;
-  bool required = false;
-};
+// A keyword's row in the language table: how it is written (KeyAs), whether
+// it is required.
+using KeyAs = syntax::As;
+using XKey = syntax::Key;
+using syntax::FormId;
+// A form's keys in the XML syntax (setplay/syntax/forms.def).
+constexpr std::span<const XKey> keys_of(FormId id) { return syntax::xml_keys(id); }
 
 // The kinds of form a position accepts, for "expected a condition, found ...".
-enum class Kind : std::uint8_t { setplay, step, participation, transition, directive, action, condition, player,
-                                 parameter, point, region, object };
+using Kind = syntax::Kind;
 
 // What a form is anywhere, for "expected an action, found the condition `<playm>`".
 std::optional<Kind> kind_of(std::string_view name);

@@ -73,7 +73,7 @@ std::optional<ir::Integer> Reader::integer(const XMLElement* e, const XMLAttribu
 
 std::optional<ir::ParamRef> Reader::param_form(const XMLElement* e, ir::ParamType type) {
   flush_comments();
-  static constexpr XKey kKeys[] = {{"name", KeyAs::attribute, true}};
+  static constexpr std::span<const XKey> kKeys = syntax::xml_keys(syntax::FormId::param_ref);
   XmlArgs args(*this, e, kKeys);
   std::optional<std::string> name;
   while (args.next()) name = name_value(e, args.attribute(), "a parameter name");

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """docs/language.md documents the whole language the reader knows: every form
-head of the reader's catalogue (frontend/sexpr/forms.cpp, plus the attention
-objects), every keyword of its key tables (frontend/sexpr/read_*.cpp), every
+head of the reader's catalogue (the language table,
+ir/include/setplay/syntax/forms.def, plus the attention objects), every keyword
+of its key tables (the same rows), every
 play mode (ir/src/play_mode.cpp) and every named region
 (geometry/src/regions.cpp). And the other way round: every `(head` written in
 a code span or block of the page is a form the reader knows. Every example
@@ -71,14 +72,13 @@ def lint_examples(page, tool):
 
 
 def catalogue(root):
-    forms = read(root, "frontend/sexpr/forms.cpp")
-    heads = set(re.findall(r'"([^"]+)"', forms.split("namespace {", 1)[1].split("}  // namespace", 1)[0]))
+    # The language table: a row's third field is its s-expression head ("" for
+    # XML-only rows); KEY(...) are its keywords, XML_KEY(...) XML's alone.
+    table = read(root, "ir/include/setplay/syntax/forms.def")
+    heads = {h for h in re.findall(r'^SETPLAY_FORM\(\w+, \w+, "([^"]*)"', table, re.M) if h}
     geometry = read(root, "frontend/sexpr/read_geometry.cpp")
     heads |= set(re.findall(r'head == "(\w+)"', geometry))  # attention objects
-    keys = set()
-    for name in sorted(os.listdir(os.path.join(root, "frontend/sexpr"))):
-        if name.startswith("read_") and name.endswith(".cpp"):
-            keys |= set(re.findall(r'\{"(\w+)", (?:true|false)\}', read(root, f"frontend/sexpr/{name}")))
+    keys = set(re.findall(r'(?<![A-Z_])KEY\("(\w+)"', table))
     modes = strings_of_array(read(root, "ir/src/play_mode.cpp"), "kNames")
     regions = strings_of_array(read(root, "geometry/src/regions.cpp"), "kNames")
     return heads, keys, modes, regions

@@ -10,11 +10,13 @@
 
 #include "setplay/diagnostics/engine.hpp"
 #include "setplay/ir/ir.hpp"
+#include "setplay/syntax/xml.hpp"
 
 namespace setplay {
 
-inline constexpr std::string_view kXmlWriterNamespace = "urn:setplaytool:setplay";
-inline constexpr std::string_view kXmlWriterFormatVersion = "1";
+// The document constants the reader checks (one definition, in the syntax layer).
+inline constexpr std::string_view kXmlWriterNamespace = syntax::kNamespace;
+inline constexpr std::string_view kXmlWriterFormatVersion = syntax::kFormatVersion;
 // tinyxml2 (9.0, as Debian ships it) refuses deeper documents.
 inline constexpr std::size_t kXmlWriterMaxDepth = 98;
 
