@@ -1,39 +1,21 @@
 #include "lexical.hpp"
 
+#include "lexical_grammar.hpp"
+
 namespace setplay::lexical {
 
 namespace {
-bool alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-bool digit(char c) { return c >= '0' && c <= '9'; }
+// The whole of `s` is one `rule`.
+template <typename Rule>
+bool whole(const Rule& rule, std::string_view s) {
+  auto first = s.begin();
+  namespace x3 = boost::spirit::x3;
+  return x3::parse(first, s.end(), rule >> x3::eoi);
+}
 }  // namespace
 
-bool is_setplay_name(std::string_view s) {
-  if (s.empty() || !(alpha(s[0]) || s[0] == '_')) return false;
-  for (char c : s) {
-    if (!(alpha(c) || digit(c) || c == '_' || c == '-')) return false;
-  }
-  return true;
-}
+bool is_setplay_name(std::string_view s) { return whole(grammar::name, s); }
 
-bool is_setplay_number(std::string_view s) {
-  std::size_t i = 0;
-  auto digits = [&] {
-    std::size_t start = i;
-    while (i < s.size() && digit(s[i])) ++i;
-    return i > start;
-  };
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  if (!digits()) return false;
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    if (!digits()) return false;
-  }
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (!digits()) return false;
-  }
-  return i == s.size();
-}
+bool is_setplay_number(std::string_view s) { return whole(grammar::number, s); }
 
 }  // namespace setplay::lexical

@@ -1,6 +1,7 @@
 // The lexical rules of Setplay values (docs/language.md §1), for readers that get
 // whole strings rather than a character stream: the XML reader (attribute and
-// element text) and the binary decoder (its string table).
+// element text) and the binary decoder (its string table). The rules are the
+// s-expression lexer's X3 parsers (lexical_grammar.hpp), run over the whole string.
 #pragma once
 
 #include <string_view>

@@ -9,17 +9,15 @@
 #include <boost/spirit/home/x3.hpp>
 #include <fmt/format.h>
 
+#include "../common/lexical_grammar.hpp"
+
 namespace setplay::sexpr {
 
 namespace x3 = boost::spirit::x3;
 
 namespace grammar {
-// docs/language.md §1: a letter or `_`, then letters, digits, `_` or `-`.
-const auto name = x3::raw[(x3::ascii::alpha | x3::lit('_')) >> *(x3::ascii::alnum | x3::ascii::char_("_-"))];
-// Optional sign, digits, optional fraction, optional exponent.
-const auto number = x3::raw[-x3::ascii::char_("+-") >> +x3::ascii::digit >>
-                            -(x3::lit('.') >> +x3::ascii::digit) >>
-                            -(x3::ascii::char_("eE") >> -x3::ascii::char_("+-") >> +x3::ascii::digit)];
+using lexical::grammar::name;    // docs/language.md §1, shared with
+using lexical::grammar::number;  // is_setplay_name and is_setplay_number
 // Comparison operators are lexed as a maximal run, so that `=<` is one
 // (unknown) operator rather than two stray characters.
 const auto op = x3::raw[+x3::ascii::char_("<>=!") | x3::lit('+')];
