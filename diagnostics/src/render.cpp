@@ -35,17 +35,6 @@ std::string_view severity_color(Severity s) {
   return kRed;
 }
 
-// Length of the UTF-8 sequence starting at s[i], or 0 if it is not valid.
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  auto c = static_cast<unsigned char>(s[i]);
-  std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  }
-  return n;
-}
-
 // One printable cell per source character: control bytes and broken UTF-8 become
 // `?` so that the caret line stays aligned and the terminal stays sane.
 struct Cells {
@@ -72,7 +61,7 @@ Cells to_cells(std::string_view line, std::uint32_t from, std::uint32_t to) {
     } else if (c < 0x80) {
       cells.text += static_cast<char>(c);
       ++i;
-    } else if (std::size_t n = utf8_length(line, i); n != 0) {
+    } else if (std::size_t n = decode_utf8(line, i).length; n != 0) {
       cells.text.append(line.substr(i, n));
       i += n;
     } else {
