@@ -91,6 +91,7 @@ std::string json_trace(const SimulateRun& run, const simulate::Episode& ep, cons
   j["events"] = std::move(events);
   j["sent"] = ep.sent;
   j["outcome"] = std::string(simulate::name(ep.outcome));
+  j["start_time"] = ep.start_time;
   j["end_time"] = ep.end_time;
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
   for (const simulate::RobotResult& r : ep.robots) {

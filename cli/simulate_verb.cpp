@@ -8,6 +8,7 @@
 #include "drawing.hpp"
 #include "setplay/runtime/engine.hpp"
 #include "setplay/simulate/episode.hpp"
+#include "simulate_replay.hpp"
 #include "simulate_report.hpp"
 #include "verbs.hpp"
 
@@ -17,18 +18,19 @@ namespace {
 
 constexpr const char* kSynopsis =
     "simulate PLAYBOOK [--setplay NAME] [--scenario FILE] [--league L] [--seed N] [--loss P] [--delay K]\n"
-    "                   [--repeat R] [--runs N] [--trace text|json]\n\n"
+    "                   [--repeat R] [--runs N] [--trace text|json] [-o OUT.html]\n\n"
     "Runs a setplay with one engine per robot (setplay::runtime) in a deterministic kinematic world:\n"
     "a PREVIEW, not a physics engine (point robots at a top speed, a ball on straight lines, idealised\n"
     "skills). Robots share nothing and talk through a channel that loses (--loss), delays (--delay)\n"
     "and, in 2D, carries one message per team per cycle. Prints a trace, or with --runs a robustness\n"
-    "table. Exit 1 when the setplay has errors, the scenario is bad, or an expectation fails";
+    "table; -o also writes the run's animated replay (one HTML file that needs no network). Exit 1\n"
+    "when the setplay has errors, the scenario is bad, or an expectation fails";
 
 }  // namespace
 
 int run_simulate(int argc, char** argv) {
   CommonOptions common;
-  std::string setplay_name, scenario_path, league_name, trace = "text";
+  std::string setplay_name, scenario_path, league_name, trace = "text", output;
   std::size_t seed = 1;
   double loss = 0;
   int delay = 0, repeat = 0;
@@ -45,7 +47,10 @@ int run_simulate(int argc, char** argv) {
       ("delay", po::value(&delay)->value_name("K"), "extra cycles before a message is heard (default 0)")
       ("repeat", po::value(&repeat)->value_name("R"), "copies of each message (default: 2 in 2D, 3 elsewhere)")
       ("runs", count_value(&runs)->value_name("N"), "run N episodes and print the robustness table instead of a trace")
-      ("trace", po::value(&trace)->value_name("text|json"), "text (default) or json (docs/runtime.md §13)");
+      ("trace", po::value(&trace)->value_name("text|json"), "text (default) or json (docs/runtime.md §13)")
+      ("output,o", po::value(&output)->value_name("OUT.html"), "also write the run's animated replay (HTML, "
+                                                               "self-contained), atomically; the trace still goes to "
+                                                               "standard output");
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("simulate", kSynopsis, argc, argv, options, positional); code >= 0) return code;
   const auto usage = [](const std::string& message) {
@@ -58,6 +63,12 @@ int run_simulate(int argc, char** argv) {
   if (delay < 0 || delay > 1000) return usage("--delay must be 0..1000");
   if (repeat < 0 || repeat > 255) return usage("--repeat must be 0..255");
   if (runs < 1 || runs > 10'000'000) return usage("--runs must be 1..10000000");
+  if (!output.empty()) {
+    if (runs > 1) return usage("-o replays one run: it cannot be used with --runs");
+    if (output == "-") return usage("-o needs a file name: the trace goes to standard output");
+    if (int code = check_output_not_input("simulate", output, common.paths); code >= 0) return code;
+    if (output == scenario_path) return usage("-o `" + output + "` is the scenario file");
+  }
   std::optional<geometry::League> league_option;
   if (!league_name.empty()) {
     league_option = geometry::parse_league(league_name);
@@ -109,8 +120,12 @@ int run_simulate(int argc, char** argv) {
     return kOk;
   }
   const simulate::Episode episode =
-      simulate::run_episode(setplay, *scenario, run.channel, simulate::Record{true, false});
+      simulate::run_episode(setplay, *scenario, run.channel, simulate::Record{true, !output.empty()});
   const std::vector<std::string> failed = failed_expectations(*scenario, episode);
+  if (!output.empty()) {
+    const std::string title = scenario_path.empty() ? common.paths.front() : scenario_path;
+    if (int code = write_output("simulate", output, replay_html(run, episode, title)); code != kOk) return code;
+  }
   std::cout << (trace == "json" ? json_trace(run, episode, failed) : text_trace(run, episode));
   for (const std::string& f : failed) {
     std::cerr << (scenario_path.empty() ? "setplaytool simulate" : scenario_path) << ": error: expectation failed: " << f

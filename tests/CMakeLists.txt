@@ -132,3 +132,7 @@ add_test(NAME config/end-to-end COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOU
 # --- simulate: every scenario's expectations, bad input, --runs (docs/runtime.md) --
 add_test(NAME runtime/simulate COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/runtime/simulate_test.py
                                        $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples)
+# The replay page (simulate -o) in headless Chromium: frames, message log, outcome.
+add_test(NAME runtime/replay-chromium COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/runtime/replay_chromium_test.py
+                                              $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(runtime/replay-chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

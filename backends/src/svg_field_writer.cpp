@@ -103,6 +103,21 @@ class Panel {
 
   double height() const { return height_; }
 
+  // The field lines alone, framed without the header and notes.
+  FieldSurface surface() {
+    out_.clear();
+    field_lines();
+    FieldSurface s;
+    s.elements = std::move(out_);
+    s.width = width_;
+    s.height = field_h_ + 2 * kPad;
+    s.view_box = fmt::format("0 {} {} {}", num(kHeader), num(s.width), num(s.height));
+    s.scale = scale_;
+    s.origin_x = px(0);
+    s.origin_y = py(0);
+    return s;
+  }
+
   // An <svg> element; `y` places it inside an enclosing SVG (0 in HTML).
   std::string draw(double y, bool nested) {
     out_.clear();
@@ -335,6 +350,12 @@ void each_panel(const ir::Playbook& playbook, const FieldDrawOptions& options, F
 }
 
 }  // namespace
+
+FieldSurface draw_field_surface(const FieldDrawOptions& options) {
+  const field::Scene no_scene;
+  const ir::Setplay no_setplay;
+  return Panel(no_setplay, no_scene, geometry::profile(options.league), options, "spf-surface").surface();
+}
 
 std::string write_field_svg(const ir::Playbook& playbook, const FieldDrawOptions& options) {
   std::string body;

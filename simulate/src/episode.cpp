@@ -225,6 +225,13 @@ Episode run_episode(const ir::Setplay& setplay, const Scenario& scenario, const 
     r.phase = e.phase();
     if (e.state().step >= 0) r.step = setplay.steps[static_cast<std::size_t>(e.state().step)].id.value;
     r.last_progress = e.phase() == runtime::Phase::idle ? -1 : e.state().t_progress;
+    const auto bound = e.bindings();
+    for (std::size_t k = 0; k < bound.size(); ++k) {
+      if (bound[k] != r.jersey) continue;
+      const auto& entry = setplay.players.items[k].value;
+      const auto* role = std::get_if<ir::RoleRef>(&entry);
+      r.role = role ? role->name : "#" + std::to_string(r.jersey);
+    }
     if (!r.recruited) continue;
     ++total;
     switch (e.phase()) {

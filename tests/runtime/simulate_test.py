@@ -71,6 +71,43 @@ r = run(fig10, "--scenario", examples / "scenarios/fig10-simpleCorner.toml")
 if r.returncode != 0 or "outcome: finished at cycle" not in r.stdout or "robot  recruited  outcome" not in r.stdout:
     failures.append(f"text trace: exit {r.returncode}")
 
+# -o OUT.html: the replay of one run; bad uses are usage errors (exit 2) that leave files alone.
+import tempfile
+fig10_scenario = examples / "scenarios/fig10-simpleCorner.toml"
+with tempfile.TemporaryDirectory() as tmp:
+    tmp = pathlib.Path(tmp)
+    page = tmp / "replay.html"
+    r = run(fig10, "--scenario", fig10_scenario, "-o", page)
+    html = page.read_text(encoding="utf-8") if page.exists() else ""
+    if r.returncode != 0 or "outcome: finished" not in r.stdout or 'id="replay-data"' not in html:
+        failures.append(f"-o: exit {r.returncode}, {r.stderr!r}, page of {len(html)} characters")
+    kept = tmp / "kept.html"
+    kept.write_text("keep me")
+    missing_dir = tmp / "no-such-dir" / "replay.html"
+    usage_cases = [
+        ((fig10, "--scenario", fig10_scenario, "--runs", "5", "-o", kept),
+         "setplaytool simulate: error: -o replays one run: it cannot be used with --runs\n"),
+        ((fig10, "-o", "-"), "setplaytool simulate: error: -o needs a file name: the trace goes to standard output\n"),
+        ((fig10, "--scenario", fig10_scenario, "-o", fig10_scenario),
+         f"setplaytool simulate: error: -o `{fig10_scenario}` is the scenario file\n"),
+    ]
+    for args, stderr in usage_cases:
+        r = run(*args)
+        if r.returncode != 2 or r.stderr != stderr or r.stdout:
+            failures.append(f"{args}: exit {r.returncode}, stderr {r.stderr!r}; expected 2, {stderr!r}")
+    r = run(fig10, "-o", fig10)
+    if r.returncode != 2 or "error:" not in r.stderr or "input" not in r.stderr:
+        failures.append(f"-o over the playbook: exit {r.returncode}, {r.stderr!r}")
+    r = run(fig10, "--scenario", fig10_scenario, "-o", missing_dir)
+    if r.returncode != 2 or not r.stderr.startswith(f"setplaytool simulate: error: cannot write `{missing_dir}`"):
+        failures.append(f"-o into a missing folder: exit {r.returncode}, {r.stderr!r}")
+    # A bad scenario writes no page.
+    r = run(fig10, "--scenario", here / "bad/off-field.toml", "-o", kept)
+    if r.returncode != 1 or kept.read_text() != "keep me":
+        failures.append(f"-o with a bad scenario: exit {r.returncode}, the file {'kept' if kept.read_text() == 'keep me' else 'changed'}")
+    if fig10.read_text().find("simpleCorner") < 0:
+        failures.append("the playbook was overwritten")
+
 for f in failures:
     print("FAIL:", f)
 sys.exit(1 if failures else 0)

@@ -27,4 +27,15 @@ std::string write_field_svg(const ir::Playbook& playbook, const FieldDrawOptions
 std::string write_field_html(const ir::Playbook& playbook, const FieldDrawOptions& options, std::string_view title,
                              std::string_view state_diagram_svg);
 
+// The league's field alone, drawn as every panel draws it (lines, goals), as
+// SVG elements without the enclosing <svg>: for pages that draw their own
+// things on it (simulate's replay). The field point (x, y) is at pixel
+// (origin_x + x * scale, origin_y + y * scale); `view_box` frames the field.
+struct FieldSurface {
+  std::string elements;
+  std::string view_box;  // "x y width height"
+  double width = 0, height = 0, scale = 1, origin_x = 0, origin_y = 0;
+};
+FieldSurface draw_field_surface(const FieldDrawOptions& options);
+
 }  // namespace setplay

@@ -38,6 +38,7 @@ std::string_view name(Outcome outcome);
 struct RobotResult {
   int jersey = 0;
   bool recruited = false;  // named in the start message
+  std::string role;        // the :players entry it was bound to (a role's name, or "#N"), when it joined
   runtime::Phase phase = runtime::Phase::idle;
   std::optional<std::int64_t> step;
   double left_at = -1;        // when it stopped running
