@@ -52,7 +52,8 @@ StartMessageSize start_message_size(std::int64_t setplay_id, std::span<const Arg
   size.full += role_count * (1 + kRoleArgumentWidth);
   size.full_has_spaces = !parameters.empty() || role_count > 0;
   size.compact_id_fits = compact_id_fits(setplay_id);
-  size.compact = 1 + (size.compact_id_fits ? 3 : id_width) + role_count;
+  size.compact_packed = size.compact_id_fits && role_count > kCompactPlainRoles && role_count <= kCompactPackedRoles;
+  size.compact = size.compact_packed ? kCompactPackedSize : 1 + (size.compact_id_fits ? 3 : id_width) + role_count;
   size.compact_drops_parameters = !parameters.empty();
   return size;
 }

@@ -50,8 +50,8 @@ void check_start_message(const Context& cx, const ir::Setplay& sp, const geometr
   if (!sp.id || !league.message_budget) return;
   std::vector<geometry::ArgumentKind> params;
   for (const auto& p : sp.parameters) params.push_back(argument_kind(p.type));
-  std::size_t roles = 0;
-  for (const auto& p : sp.players.items) roles += std::holds_alternative<ir::RoleRef>(p.value) ? 1 : 0;
+  // One jersey per :players entry, fixed players too (`S0 6 5 3`: the coach 6 is fixed).
+  const std::size_t roles = sp.players.items.size();
   // An invertible setplay also runs as its mirror, numbered -id.
   std::int64_t id = sp.id->value;
   auto size = geometry::start_message_size(id, params, roles);

@@ -529,11 +529,23 @@ TEST_CASE("start message sizes and spellings", "[geometry]") {
   CHECK(g::choose_start_form(all, g::profile(g::League::spl)) == g::StartForm::full);
   CHECK(g::choose_start_form(all, g::profile(g::League::sim2d)) == g::StartForm::compact);
 
-  // Too many roles for any 2D form, and ids beyond three characters.
-  const auto crowd = g::start_message_size(1, {}, 11);
-  CHECK(crowd.compact == 15);
+  // 7..11 roles: the packed compact form, 9 characters for any count.
+  for (std::size_t k = 7; k <= 11; ++k) {
+    const auto packed = g::start_message_size(1, {}, k);
+    CHECK(packed.compact_packed);
+    CHECK(packed.compact == 9);
+    CHECK(g::choose_start_form(packed, g::profile(g::League::sim2d)) == g::StartForm::compact);
+  }
+  CHECK_FALSE(g::start_message_size(1, {}, 6).compact_packed);
+  CHECK(g::start_message_size(1, {}, 6).compact == 10);
+  // More entries than a team has players: no packed form, and no 2D form at all.
+  const auto crowd = g::start_message_size(1, {}, 12);
+  CHECK_FALSE(crowd.compact_packed);
+  CHECK(crowd.compact == 16);
   CHECK(g::choose_start_form(crowd, g::profile(g::League::sim2d)) == g::StartForm::none);
   CHECK(g::choose_start_form(crowd, g::profile(g::League::sim3d)) == g::StartForm::compact);
+  // An id beyond three characters has no packed form either.
+  CHECK_FALSE(g::start_message_size(1234, {}, 8).compact_packed);
   const auto big = g::start_message_size(1234, {}, 1);
   CHECK_FALSE(big.compact_id_fits);
   CHECK(big.full == 8);

@@ -84,10 +84,9 @@ TEST_CASE("the compact start agrees with geometry byte for byte", "[runtime][cod
                                   sp.id ? sp.id->value : 0}) {
       INFO(file << " id " << id);
       if (entries > 6) {
-        // 7..11 entries: geometry's one-character-per-role form needs 4 + entries > 10
-        // characters; ours packs them into 9 (docs/runtime.md §7.2, §11).
-        CHECK(geometry::start_message_size(id, {}, entries).compact > 10);
-        CHECK(runtime::encode_compact_start(id, bytes)->size == 9);
+        // 7..11 entries: packed into 9 characters, the size geometry counts (docs/runtime.md §7.2).
+        CHECK(geometry::start_message_size(id, {}, entries).compact_packed);
+        CHECK(runtime::encode_compact_start(id, bytes)->size == geometry::start_message_size(id, {}, entries).compact);
         continue;
       }
       const auto ours = runtime::encode_compact_start(id, bytes);
@@ -115,6 +114,7 @@ TEST_CASE("the compact start packs up to 11 roles into 10 characters", "[runtime
       const auto text = runtime::encode_compact_start(123, jerseys);
       REQUIRE(text);
       CHECK(text->size <= 10);
+      CHECK(text->size == geometry::start_message_size(123, {}, k).compact);  // lint's budget check counts the same
       for (const char c : text->view()) CHECK(std::isalnum(static_cast<unsigned char>(c)));
       const auto back = runtime::decode_compact(text->view(), runtime::Signature{123, {}, k});
       REQUIRE(back);

@@ -7,6 +7,11 @@
 // Compact form (the 2D team's, for the 10-character say budget): `S`, the id
 // in exactly 3 characters, one character per role: `1`-`9`, `a` = 10,
 // `b` = 11. Parameters are not sent.   S000a7b
+// With 7 to 11 roles that would not fit 10 characters, so the engine packs
+// them (docs/runtime.md §7.2): `P`, the id in 3 characters, the rank of the
+// arrangement of jerseys in 5 base-62 digits, 9 characters for any count.
+// The sizes below count that packed form; format_compact_start_message
+// spells only the one-character-per-role form (runtime's codec spells both).
 //
 // Sizes are worst cases, so a check made before the game holds for any
 // instantiation. The widths we assume (docs/leagues.md, "Start messages"):
@@ -40,6 +45,10 @@ inline constexpr std::size_t kRoleArgumentWidth = 2;
 // The compact id field: 3 characters, so ids -99..999.
 inline constexpr std::int64_t kCompactIdMin = -99;
 inline constexpr std::int64_t kCompactIdMax = 999;
+// One character per role up to 6 roles (S + 3 + 6 = 10); 7..11 roles packed in 9.
+inline constexpr std::size_t kCompactPlainRoles = 6;
+inline constexpr std::size_t kCompactPackedRoles = 11;
+inline constexpr std::size_t kCompactPackedSize = 1 + 3 + 5;
 
 std::size_t worst_case_width(ArgumentKind kind);
 
@@ -47,6 +56,7 @@ struct StartMessageSize {
   std::size_t full = 0;          // worst case of the full form
   bool full_has_spaces = false;  // it has at least one argument
   std::size_t compact = 0;       // the compact form (exact: fixed widths)
+  bool compact_packed = false;   // 7..11 roles: the packed form (`P...`, 9 characters)
   bool compact_id_fits = true;   // the id is in kCompactIdMin..kCompactIdMax
   bool compact_drops_parameters = false;  // the setplay has parameters
 };
