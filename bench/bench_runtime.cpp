@@ -20,18 +20,10 @@
 #include "setplay/simulate/behaviour.hpp"
 #include "setplay/simulate/episode.hpp"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// Counts allocations while armed (the unit tests' allocator, every form replaced).
+#include "../tests/runtime/counting_allocator.hpp"
+using setplay::test::g_allocations;
+using setplay::test::g_counting;
 
 using namespace setplay;
 

@@ -101,17 +101,21 @@ struct Extent {
 
 Extent extent(const std::vector<Vec2>& v) {
   Extent e{v.front(), v.front(), true};
-  double best = -1;
+  // Squared distances pick the same pair without a hypot per pair (the
+  // engine tests region membership every cycle: docs/performance.md).
+  double best2 = -1;
   for (const Vec2& p : v) {
     for (const Vec2& q : v) {
-      const double d = distance(p, q);
-      if (d > best) {
-        best = d;
+      const Vec2 d = p - q;
+      const double d2 = d.x * d.x + d.y * d.y;
+      if (d2 > best2) {
+        best2 = d2;
         e.a = p;
         e.b = q;
       }
     }
   }
+  const double best = std::sqrt(best2);
   if (best <= kTolerance) return e;
   for (const Vec2& p : v) {
     if (std::abs(cross(e.b - e.a, p - e.a)) / best > kTolerance) {
@@ -137,9 +141,10 @@ bool polygon_contains(const Polygon& poly, Vec2 p) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vec2 a = v[i];
     const Vec2 b = v[(i + 1) % v.size()];
-    const double len = distance(a, b);
+    const Vec2 d = b - a;
+    const double len = std::sqrt(d.x * d.x + d.y * d.y);
     if (len <= kTolerance) continue;
-    if (orientation * cross(b - a, p - a) / len < -kTolerance) return false;
+    if (orientation * cross(d, p - a) / len < -kTolerance) return false;
   }
   return true;
 }

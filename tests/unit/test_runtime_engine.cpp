@@ -2,41 +2,15 @@
 // hostile messages, and no allocation once the play has started.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "../runtime/support.hpp"
 #include "setplay/runtime/engine.hpp"
 #include "setplay/runtime/recruit.hpp"
 #include "setplay/simulate/behaviour.hpp"
 
-// A counting allocator for the whole test binary; it counts only while armed.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// Every replaceable form that a plain delete can meet is replaced too, so
-// that nothing allocated by the runtime's (or a sanitizer's) operator new is
-// given to free(): Catch2 allocates with the nothrow form.
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return ::operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+// The counting allocator of the whole test binary; it counts only while armed.
+#include "../runtime/counting_allocator.hpp"
+using setplay::test::g_allocations;
+using setplay::test::g_counting;
 
 using namespace setplay;
 
