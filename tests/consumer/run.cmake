@@ -2,8 +2,9 @@
 # depend on the install path), then builds and runs the consumers against the
 # moved copy: with CMake, the project beside this file (`consumer`, a tool on
 # the library: find_package(setplay)) and robot/ (firmware on the header-only
-# reader: find_package(setplay COMPONENTS embedded)); with pkg-config, the same
-# two programs compiled by hand with the flags of setplay.pc and
+# reader: find_package(setplay COMPONENTS embedded)) and runtime/ (an agent on
+# the engine: COMPONENTS frontend runtime); with pkg-config, the same
+# programs compiled by hand with the flags of setplay.pc and
 # setplay-embedded.pc. The robot reads a playbook that the installed
 # setplaytool encoded.
 #
@@ -51,6 +52,13 @@ run(${WORK_DIR}/cmake-consumer/consumer ${EXAMPLE})
 expect("CMake consumer" "${last_output}" "${consumer_expected}")
 run(${WORK_DIR}/cmake-robot/robot ${spb})
 expect("CMake robot" "${last_output}" "${robot_expected}")
+# An agent on the execution engine: find_package(setplay COMPONENTS frontend runtime).
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/runtime -B ${WORK_DIR}/cmake-agent -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX}
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/cmake-agent)
+run(${WORK_DIR}/cmake-agent/agent ${EXAMPLE})
+expect("CMake runtime agent" "${last_output}" "running: S0 10 7 11\n")
 
 # --- pkg-config: setplay.pc and setplay-embedded.pc ----------------------------
 find_program(PKG_CONFIG pkg-config REQUIRED)
@@ -81,4 +89,9 @@ run(${CXX} -std=c++17 -fno-exceptions -fno-rtti ${cxx_flags} ${SOURCE_DIR}/robot
 run(${WORK_DIR}/pc-robot ${spb})
 expect("pkg-config robot" "${last_output}" "${robot_expected}")
 
-message(STATUS "CMake, pkg-config and embedded consumers built and ran against ${prefix}")
+# The agent with setplay.pc's flags too.
+run(${CXX} ${cxx_flags} ${SOURCE_DIR}/runtime/agent.cpp ${setplay_flags} ${linker_flags} -o ${WORK_DIR}/pc-agent)
+run(${WORK_DIR}/pc-agent ${EXAMPLE})
+expect("pkg-config runtime agent" "${last_output}" "running: S0 10 7 11\n")
+
+message(STATUS "CMake, pkg-config, runtime and embedded consumers built and ran against ${prefix}")
