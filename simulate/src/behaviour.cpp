@@ -79,7 +79,7 @@ void act(World& world, const runtime::Engine& engine, const RobotView& view, con
                     else acted = false;
                   },
                   [&](const ir::ActShoot&) {
-                    if (mine) world.kick(me, world.their_goal() + Vec2{1, 0}, ir::KickType::fast);
+                    if (mine) world.kick(me, world.shot_target().value_or(world.their_goal()) + Vec2{1, 0}, ir::KickType::fast);
                     else acted = false;
                   },
                   [&](const ir::ActClear&) {
@@ -108,6 +108,29 @@ void act(World& world, const runtime::Engine& engine, const RobotView& view, con
                   [&](const ir::ActMoveToOffsideLine& a) {
                     const auto* n = std::get_if<ir::Number>(&a.y.value);
                     world.move_towards(me, Vec2{world.offside_x() - 0.5, n != nullptr ? n->value : 0});
+                  },
+                  // Mark the pass line: stand on the line from the ball to the
+                  // marked player (or region), a third of the way from it.
+                  [&](const ir::ActMarkLine& a) {
+                    std::optional<Vec2> to;
+                    if (const auto* players = std::get_if<ir::PlayerList>(&a.target)) {
+                      to = first_player_at(world, engine, view, *players);
+                    } else {
+                      to = engine.centre(std::get<ir::Region>(a.target), view);
+                    }
+                    if (to) world.move_towards(me, *to + (1.0 / 3) * (ball - *to));
+                    else acted = false;
+                  },
+                  // Hold the offside line: the x of the region's centre, level with the ball.
+                  [&](const ir::ActOline& a) {
+                    if (auto c = engine.centre(a.region, view)) world.move_towards(me, Vec2{c->x, ball.y});
+                    else acted = false;
+                  },
+                  // Guard the goal: on the line from our goal's centre to the ball, 2 m out.
+                  [&](const ir::ActMarkGoal&) {
+                    const Vec2 goal{-world.profile().field_length / 2, 0};
+                    const double d = geometry::distance(goal, ball);
+                    world.move_towards(me, d < 2 ? goal : goal + (2 / d) * (ball - goal));
                   },
                   [&](const auto&) { acted = false; },
               },

@@ -95,9 +95,20 @@ bool World::can_pass_player(PlayerId from, PlayerId to) const {
   return at && to.team == from.team && can_pass_point(from, *at);
 }
 
+std::optional<Vec2> World::shot_target() const {
+  if (geometry::distance(ball_.at, their_goal()) > kin_->shoot_range) return std::nullopt;
+  // The centre of the goal, else inside either post: a goalkeeper on the
+  // centre line does not block a shot at the open corner.
+  const double inside = 0.35 * profile_->goal_width;
+  for (const Vec2 target : {their_goal(), their_goal() + Vec2{0, -inside}, their_goal() + Vec2{0, inside}}) {
+    if (path_clear(ball_.at, target)) return target;
+  }
+  return std::nullopt;
+}
+
 bool World::can_shoot(PlayerId who) const {
   if (!owner_ || !(*owner_ == who) || who.team != ir::Team::our) return false;
-  return geometry::distance(ball_.at, their_goal()) <= kin_->shoot_range && path_clear(ball_.at, their_goal());
+  return shot_target().has_value();
 }
 
 double World::offside_x() const {

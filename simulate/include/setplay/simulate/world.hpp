@@ -76,6 +76,9 @@ class World {
   bool can_pass_point(PlayerId from, Vec2 to) const;
   bool can_pass_player(PlayerId from, PlayerId to) const;
   bool can_shoot(PlayerId who) const;
+  // Where a shot from the ball goes: the goal's centre, else inside a post, whichever
+  // path is clear; nullopt out of range or with every path blocked.
+  std::optional<Vec2> shot_target() const;
   bool near_offside_line(PlayerId who) const;
   double offside_x() const;
   Vec2 their_goal() const;
