@@ -159,6 +159,7 @@ class Panel {
   // The field lines alone, framed without the header and notes.
   FieldSurface surface() {
     out_.clear();
+    view_clip();
     field_lines();
     FieldSurface s;
     s.elements = std::move(out_);
@@ -178,8 +179,7 @@ class Panel {
                         nested ? fmt::format("x=\"0\" y=\"{}\" ", num(y)) : std::string(), num(width_), num(height_),
                         num(width_), num(height_), nested ? "" : " xmlns=\"http://www.w3.org/2000/svg\"");
     out_ += fmt::format("<rect width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", num(width_), num(height_));
-    out_ += fmt::format("<clipPath id=\"{}-view\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", id_,
-                        num(kPad), num(kPad + header_), num(width_ - 2 * kPad), num(field_h_));
+    view_clip();
     if (!thumbnail_) {
       header();
       inset();
@@ -198,6 +198,12 @@ class Panel {
   }
 
  private:
+  // The markings are clipped to the view (a zoomed panel cuts them at its edge).
+  void view_clip() {
+    out_ += fmt::format("<clipPath id=\"{}-view\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", id_,
+                        num(kPad), num(kPad + header_), num(width_ - 2 * kPad), num(field_h_));
+  }
+
   double px(double x) const { return kPad + (x - view_.min.x) * scale_; }
   double py(double y) const { return kPad + header_ + (y - view_.min.y) * scale_; }
 
