@@ -38,7 +38,7 @@ target_sources(setplaytool PRIVATE config.cpp)
 target_link_libraries(setplaytool PRIVATE tomlplusplus::tomlplusplus)
 # `simulate`: the execution engine in a kinematic world (docs/runtime.md).
 find_package(nlohmann_json REQUIRED)
-target_sources(setplaytool PRIVATE simulate_verb.cpp simulate_report.cpp)
+target_sources(setplaytool PRIVATE simulate_verb.cpp simulate_report.cpp simulate_replay.cpp)
 target_link_libraries(setplaytool PRIVATE setplay_simulate nlohmann_json::nlohmann_json)
 # The Promela model and the SPIN verifier (docs/verification.md).
-target_sources(setplaytool PRIVATE verify_model.cpp verify_verb.cpp verify_spin.cpp verify_trace.cpp)
+target_sources(setplaytool PRIVATE verify_model.cpp verify_verb.cpp verify_spin.cpp verify_trace.cpp verify_trail.cpp)

@@ -1,11 +1,13 @@
 #include "interrupt_cleanup.hpp"
 
 #include <atomic>
+#include <cerrno>
 #include <climits>
 #include <csignal>
 #include <cstring>
 #include <iterator>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace setplay::cli {
@@ -21,6 +23,8 @@ struct FileSlot {
   char path[PATH_MAX];
 };
 FileSlot g_files[8];
+FileSlot g_trees[2];
+const char* const kRemover = "/bin/rm";
 std::atomic<pid_t> g_children[4];
 std::atomic<bool> g_installed{false};
 
@@ -30,7 +34,21 @@ void on_signal(int sig) {
   }
   for (auto& child : g_children) {
     pid_t pid = child.load(std::memory_order_acquire);
-    if (pid > 0) ::kill(pid, SIGTERM);
+    if (pid != 0) ::kill(pid, SIGTERM);
+  }
+  for (FileSlot& s : g_trees) {
+    if (s.state.load(std::memory_order_acquire) != 1) continue;
+    pid_t remover = ::fork();
+    if (remover == 0) {
+      char* const argv[] = {const_cast<char*>("rm"), const_cast<char*>("-rf"), const_cast<char*>("--"), s.path, nullptr};
+      ::execv(kRemover, argv);
+      ::_exit(127);
+    }
+    if (remover > 0) {
+      int status = 0;
+      while (::waitpid(remover, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
   }
   // The default action, now: the signal is blocked while this handler runs,
   // so it is delivered (and ends the process) as the handler returns.
@@ -74,6 +92,24 @@ TempFileGuard::TempFileGuard(const std::string& path) {
 
 TempFileGuard::~TempFileGuard() {
   if (slot_ >= 0) g_files[slot_].state.store(0, std::memory_order_release);
+}
+
+TempTreeGuard::TempTreeGuard(const std::string& path) {
+  install();
+  if (path.size() >= PATH_MAX) return;
+  for (int i = 0; i < static_cast<int>(std::size(g_trees)); ++i) {
+    int expected = 0;
+    if (g_trees[i].state.compare_exchange_strong(expected, 2)) {
+      std::memcpy(g_trees[i].path, path.c_str(), path.size() + 1);
+      g_trees[i].state.store(1, std::memory_order_release);
+      slot_ = i;
+      return;
+    }
+  }
+}
+
+TempTreeGuard::~TempTreeGuard() {
+  if (slot_ >= 0) g_trees[slot_].state.store(0, std::memory_order_release);
 }
 
 ChildGuard::ChildGuard(pid_t pid) {

@@ -26,7 +26,22 @@ class TempFileGuard {
   int slot_ = -1;
 };
 
-// Sends SIGTERM to `pid` on one of those signals while it is alive.
+// Removes the directory tree `path` on one of those signals while it is
+// alive, after the children are stopped: the handler forks `rm -rf` (fork,
+// execv and waitpid are async-signal-safe; a recursive walk is not).
+class TempTreeGuard {
+ public:
+  explicit TempTreeGuard(const std::string& path);
+  ~TempTreeGuard();
+  TempTreeGuard(const TempTreeGuard&) = delete;
+  TempTreeGuard& operator=(const TempTreeGuard&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+// Sends SIGTERM to `pid` (a negative pid: that process group) on one of those
+// signals while it is alive.
 class ChildGuard {
  public:
   explicit ChildGuard(pid_t pid);

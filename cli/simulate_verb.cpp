@@ -8,6 +8,7 @@
 #include "drawing.hpp"
 #include "setplay/runtime/engine.hpp"
 #include "setplay/simulate/episode.hpp"
+#include "simulate_replay.hpp"
 #include "simulate_report.hpp"
 #include "verbs.hpp"
 
@@ -33,6 +34,7 @@ int run_simulate(int argc, char** argv) {
   double loss = 0;
   int delay = 0, repeat = 0;
   std::size_t runs = 1;
+  std::string replay;  // a verify trail (simulate_replay.hpp)
   po::options_description options("simulate options");
   po::positional_options_description positional;
   options.add_options()
@@ -45,7 +47,8 @@ int run_simulate(int argc, char** argv) {
       ("delay", po::value(&delay)->value_name("K"), "extra cycles before a message is heard (default 0)")
       ("repeat", po::value(&repeat)->value_name("R"), "copies of each message (default: 2 in 2D, 3 elsewhere)")
       ("runs", count_value(&runs)->value_name("N"), "run N episodes and print the robustness table instead of a trace")
-      ("trace", po::value(&trace)->value_name("text|json"), "text (default) or json (docs/runtime.md §13)");
+      ("trace", po::value(&trace)->value_name("text|json"), "text (default) or json (docs/runtime.md §13)")
+      ("replay", po::value(&replay)->value_name("TRAIL"), "replay a `verify --trail-dir` counterexample in the engine; exit 0 when it fails the same way");
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("simulate", kSynopsis, argc, argv, options, positional); code >= 0) return code;
   const auto usage = [](const std::string& message) {
@@ -53,6 +56,7 @@ int run_simulate(int argc, char** argv) {
     return kUsageOrIo;
   };
   if (common.paths.size() != 1) return usage("give exactly one PLAYBOOK");
+  if (!replay.empty()) return run_replay(common, setplay_name, replay);
   if (trace != "text" && trace != "json") return usage("--trace must be text or json");
   if (!(loss >= 0 && loss <= 1)) return usage("--loss must be between 0 and 1");
   if (delay < 0 || delay > 1000) return usage("--delay must be 0..1000");

@@ -1,5 +1,7 @@
 #include "verify_spin.hpp"
 
+#include "interrupt_cleanup.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -58,6 +60,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
     ::execv(program->c_str(), args.data());
     ::_exit(127);
   }
+  ::setpgid(pid, pid);  // also here: the child may not have run yet
+  ChildGuard stop(-pid);  // a signal to verify stops the child's whole group (cc's cc1, as)
   result.started = true;
   auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   int status = 0;
@@ -112,9 +116,11 @@ PanReport parse_pan(const std::string& output) {
 TempDir::TempDir() {
   std::string pattern = (fs::temp_directory_path() / "setplaytool-verify-XXXXXX").string();
   if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+  if (!path_.empty()) guard_ = std::make_unique<TempTreeGuard>(path_);
 }
 
 TempDir::~TempDir() {
+  guard_.reset();
   if (path_.empty()) return;
   std::error_code ignored;
   fs::remove_all(path_, ignored);

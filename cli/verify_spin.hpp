@@ -3,6 +3,7 @@
 // output captured. And what pan's report says.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,7 +37,10 @@ struct PanReport {
 
 PanReport parse_pan(const std::string& output);
 
-// A temporary directory removed (with everything in it) on destruction.
+class TempTreeGuard;
+
+// A temporary directory removed (with everything in it) on destruction, and
+// on SIGINT, SIGTERM or SIGHUP (interrupt_cleanup.hpp; SIGKILL cannot be caught).
 class TempDir {
  public:
   TempDir();
@@ -48,6 +52,7 @@ class TempDir {
 
  private:
   std::string path_;
+  std::unique_ptr<TempTreeGuard> guard_;
 };
 
 }  // namespace setplay::cli

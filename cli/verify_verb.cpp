@@ -12,7 +12,9 @@
 #include "verbs.hpp"
 #include "verify_model.hpp"
 #include "verify_spin.hpp"
+#include "atomic_write.hpp"
 #include "verify_trace.hpp"
+#include "verify_trail.hpp"
 
 namespace setplay::cli {
 
@@ -25,6 +27,7 @@ struct VerifyOptions {
   long memory_mb = 1024;
   int repeat = 2, handover = 10;
   std::string tick = "auto";
+  std::string trail_dir;  // where each violation's trail file goes (empty: none)
 };
 
 constexpr int kAutoTicks = 8;  // the largest time becomes at most this many ticks
@@ -46,6 +49,8 @@ struct Outcome {
   std::string reason;  // unfinished or failed: why
   std::vector<TraceEvent> trail;
   bool warning = false;  // a violation that is the paper's trade-off
+  std::string spin_output;  // `spin -t` of a violation, for the trail file
+  std::string trail_file;   // where its trail was written
 };
 
 struct SetplayResult {
@@ -60,14 +65,13 @@ struct Variant {
   std::string error;
 };
 
-Variant build_variant(const std::string& root, const std::string& name, const std::string& model, int loss, bool coop,
+Variant build_variant(const std::string& root, const std::string& name, const std::string& model, int loss,
                       const VerifyOptions& o) {
   Variant v;
   v.dir = root + "/" + name;
   std::filesystem::create_directory(v.dir);
   std::ofstream(v.dir + "/model.pml") << model;
-  std::vector<std::string> spin{"spin", fmt::format("-DLOSS={}", loss), fmt::format("-DCOOP={}", coop ? 1 : 0), "-a",
-                                "model.pml"};
+  std::vector<std::string> spin{"spin", fmt::format("-DLOSS={}", loss), "-a", "model.pml"};
   ProcessResult generated = run_process(spin, v.dir, o.time_limit);
   if (generated.exit_code != 0 || !std::filesystem::exists(v.dir + "/pan.c")) {
     v.error = "spin -a refused the model:\n" + generated.output;
@@ -80,7 +84,7 @@ Variant build_variant(const std::string& root, const std::string& name, const st
   return v;
 }
 
-Outcome check(const Variant& v, const PromelaProperty& p, int loss, bool coop, const VerifyOptions& o,
+Outcome check(const Variant& v, const PromelaProperty& p, int loss, const VerifyOptions& o,
               const PromelaLayout& layout, const std::function<std::string(long, long)>& where) {
   Outcome out;
   out.property = &p;
@@ -108,10 +112,10 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, bool coop, c
   if (out.pan.errors > 0) {
     out.status = Status::violated;
     out.warning = std::string_view(p.name) == "no_split";
-    ProcessResult replay = run_process({"spin", "-t", "-T", fmt::format("-DLOSS={}", loss),
-                                        fmt::format("-DCOOP={}", coop ? 1 : 0), "model.pml"},
-                                       v.dir, o.time_limit);
+    ProcessResult replay = run_process({"spin", "-t", "-T", fmt::format("-DLOSS={}", loss), "model.pml"}, v.dir,
+                                       o.time_limit);
     out.trail = parse_trail(replay.output, layout, where);
+    out.spin_output = std::move(replay.output);
     std::error_code ignored;
     std::filesystem::remove(v.dir + "/model.pml.trail", ignored);
     return out;
@@ -148,6 +152,7 @@ void print_text(const std::vector<SetplayResult>& results, const VerifyOptions& 
       std::cout << fmt::format("  {:<17} {:<19} {}\n", out.property->name, status_name(out),
                                out.status == Status::failed ? std::string() : figures(out.pan));
       if (!out.reason.empty()) std::cout << "    " << out.reason << '\n';
+      if (!out.trail_file.empty()) std::cout << "    trail: " << out.trail_file << " (simulate --replay)\n";
       if (out.status == Status::violated) {
         std::cout << "    " << out.property->summary << ": a run where it fails"
                   << (out.warning ? " (the paper's trade-off: a robot that misses the end aborts by its own timer)" : "")
@@ -174,6 +179,7 @@ void print_json(const std::vector<SetplayResult>& results, const VerifyOptions& 
                        {"memory_mb", static_cast<std::int64_t>(out.pan.memory_mb + 0.5)},
                        {"depth", static_cast<std::int64_t>(out.pan.depth)}};
       if (!out.reason.empty()) property["reason"] = out.reason;
+      if (!out.trail_file.empty()) property["trail_file"] = out.trail_file;
       Json trail = Json::array();
       for (const TraceEvent& e : out.trail) {
         trail.push_back({{"cycle", static_cast<std::int64_t>(e.cycle)},
@@ -247,7 +253,9 @@ int run_verify(int argc, char** argv) {
       ("tick", po::value(&o.tick)->value_name("K|auto"),
        "time units per model tick (default auto: the largest time becomes at most 8 ticks; 1 is exact time)")
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
-      ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)");
+      ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
+      ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),
+       "write each violation's trail (SETPLAY.PROPERTY.trail.json) here, for `simulate --replay`");
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("verify", "verify [options] PLAYBOOK...", argc, argv, options, positional);
       code >= 0) {
@@ -296,6 +304,14 @@ int run_verify(int argc, char** argv) {
     std::cerr << "setplaytool verify: error: cannot create a temporary directory\n";
     return kUsageOrIo;
   }
+  if (!o.trail_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(o.trail_dir, error);
+    if (error) {
+      std::cerr << "setplaytool verify: error: cannot create `" << o.trail_dir << "`: " << error.message() << '\n';
+      return kUsageOrIo;
+    }
+  }
   std::vector<SetplayResult> results;
   bool failed = false, violated = false;
   for (std::size_t i = 0; i < input.setplays.size(); ++i) {
@@ -305,7 +321,7 @@ int run_verify(int argc, char** argv) {
     popts.handover = o.handover;
     popts.tick = fixed_tick > 0 ? fixed_tick : promela_auto_tick(entry.setplay, o.handover, kAutoTicks);
     const std::string model = model_text(input, entry, popts);
-    const PromelaLayout layout = promela_layout(entry.setplay);
+    const PromelaLayout layout = promela_layout(entry.setplay, popts);
     auto where = [&](long s, long t) -> std::string {
       if (s < 0 || static_cast<std::size_t>(s) >= entry.setplay.steps.size()) return {};
       const ir::Step& step = entry.setplay.steps[static_cast<std::size_t>(s)];
@@ -321,10 +337,22 @@ int run_verify(int argc, char** argv) {
     result.location = line_col(input.sources, entry.file, entry.setplay.range);
     const std::string root = fmt::format("{}/sp{}", temp.path(), i);
     std::filesystem::create_directory(root);
-    Variant world = build_variant(root, "world", model, loss, false, o);
-    Variant cooperative = build_variant(root, "cooperative", model, 0, true, o);
+    // One pan for every property: `liveness` reads the cooperative world off
+    // the run (the model's `uncoop` flag), so it needs no build of its own.
+    Variant world = build_variant(root, "world", model, loss, o);
     for (const PromelaProperty& p : promela_properties()) {
-      Outcome out = p.cooperative ? check(cooperative, p, 0, true, o, layout, where) : check(world, p, loss, false, o, layout, where);
+      Outcome out = check(world, p, loss, o, layout, where);
+      if (out.status == Status::violated && !o.trail_dir.empty()) {
+        TrailMeta meta{result.file, entry.setplay.name, p.name, o.loss, p.cooperative,
+                       popts.tick, layout.repeat, o.handover};
+        const std::string path = (std::filesystem::path(o.trail_dir) / trail_file_name(entry.setplay.name, p.name)).string();
+        if (auto error = write_file_atomically(path, to_text(trail_document(out.spin_output, meta, layout)))) {
+          std::cerr << "setplaytool verify: error: " << *error << '\n';
+          failed = true;
+        } else {
+          out.trail_file = path;
+        }
+      }
       failed = failed || out.status == Status::failed;
       violated = violated || (out.status == Status::violated && !out.warning) || out.status == Status::unfinished;
       result.outcomes.push_back(std::move(out));

@@ -64,6 +64,10 @@ int ticks(const std::optional<ir::Number>& n, int tick) {
 
 int handover_ticks(const PromelaOptions& o) { return (o.handover + o.tick - 1) / o.tick; }
 
+// A tick of K time units is K engine cycles: a robot says K copies in it, so
+// R copies take ceil(R / K) ticks (the model is the engine called once a tick).
+int repeat_ticks(const PromelaOptions& o) { return (o.repeat + o.tick - 1) / o.tick; }
+
 enum class Kind { next, finish, abort };
 
 struct TransInfo {
@@ -127,7 +131,7 @@ Model build(const ir::Setplay& sp, const PromelaOptions& options) {
   }
   std::map<std::int64_t, std::size_t> index;
   for (std::size_t i = 0; i < sp.steps.size(); ++i) index.emplace(sp.steps[i].id.value, i);
-  int largest = options.repeat + handover_ticks(options);
+  int largest = repeat_ticks(options) + handover_ticks(options);
   for (const ir::Step& step : sp.steps) {
     StepInfo info;
     info.id = step.id.value;
@@ -222,13 +226,11 @@ class Writer {
     line("#ifndef LOSS");
     line("#define LOSS 0  /* 0 none, 1 drop, 2 drop or duplicate, 3 drop, duplicate or delay one cycle */");
     line("#endif");
-    line("#ifndef COOP");
-    line("#define COOP 0  /* 1: the cooperative world of `liveness`: conditions hold, abortCond does not */");
-    line("#endif");
     line(fmt::format("#define N {}        /* robots, one per :players entry */", n()));
     line(fmt::format("#define T {}        /* the terminal pseudo-step (§7.1), announced as id {} */", terminal(),
                      terminal_id()));
-    line(fmt::format("#define R {}        /* copies of every message (§6.3) */", options_.repeat));
+    line(fmt::format("#define R {}        /* ticks every message is said: its {} copies (§6.3) at {} a tick */",
+                     repeat_ticks(options_), options_.repeat, options_.tick));
     line(fmt::format("#define H {}        /* hand-over window in ticks (§6.3): {} time units */", handover_ticks(options_),
                      options_.handover));
     line(fmt::format("/* One tick is {} time unit(s) of the league; times are rounded up to ticks. */", options_.tick));
@@ -270,13 +272,14 @@ class Writer {
     line("/* the outbox: up to two messages with copies left; the hand-over repetition (§6.3) */");
     line("byte o0a[N]; byte o0b[N]; byte o0c[N]; byte o1a[N]; byte o1b[N]; byte o1c[N];");
     line("byte o2a[N]; byte o2b[N]; byte o2c[N]; byte o3a[N]; byte o3b[N]; byte o3c[N];");
-    line("byte hoa[N]; byte hob[N]; byte holeft[N];");
+    line("byte hoa[N]; byte hob[N]; byte holeft[N]; bool horest[N];  /* horest: skip the next chance (§6.3) */");
     line("/* what each robot says this cycle, delivered by the clock */");
     line("byte sa[N]; byte sb[N]; bool said[N];");
     line("/* directive safety: ticks a robot has kept directives its lead has left (0: not stale) */");
     line("byte stale[N];");
     line("byte turn; bool quiet; bool started;");
     line("bool split; bool all_finished; bool waits_late; bool stale_kept;  /* the properties' flags */");
+    line("bool uncoop;  /* the run has left the cooperative world of `liveness` */");
     line("hidden short cycle;  /* for the trace only: not part of the state */");
     line(fmt::format("chan inbox[N] = [{}] of {{ byte, byte }};", 2 * n() + 2));
     line("#if LOSS == 3");
@@ -350,7 +353,7 @@ class Writer {
     line("inline leave(me, outcome) {");
     line("  mark_stale(me);");
     line("  phase[me] = outcome; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0;");
-    line("  holeft[me] = 0; hoa[me] = 0; hob[me] = 0;");
+    line("  holeft[me] = 0; hoa[me] = 0; hob[me] = 0; horest[me] = 0;");
     line("  printf(\"@p %d %d %d %d\\n\", cycle, me, outcome, step[me])");
     line("}");
     line("");
@@ -358,7 +361,7 @@ class Writer {
     line("inline enter(me, n) {");
     line("  mark_stale(me);");
     line("  step[me] = n; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0;");
-    line("  holeft[me] = 0; hoa[me] = 0; hob[me] = 0;");
+    line("  holeft[me] = 0; hoa[me] = 0; hob[me] = 0; horest[me] = 0;");
     line("  printf(\"@e %d %d %d\\n\", cycle, me, n);");
     line("  if");
     for (std::size_t s = 0; s < m_.steps.size(); ++s) {
@@ -389,7 +392,7 @@ class Writer {
               "if :: {} && !(phase[{}] == RUN && step[{}] == {} && pend[{}] == {}) -> stale[me] = 1 :: else fi",
               directed_expr(tr, "me"), st.lead, st.lead, s, st.lead, t);
         }
-        line(fmt::format("  :: c == {} && n == {} -> pend[me] = {}; prog_age[me] = 0; holeft[me] = 0; {};  /* {} ({}) */", s,
+        line(fmt::format("  :: c == {} && n == {} -> pend[me] = {}; prog_age[me] = 0; holeft[me] = 0; horest[me] = 0; {};  /* {} ({}) */", s,
                          tr.target, t, lead_check, tr.text, at(tr.range)));
         line(fmt::format("     printf(\"@e %d %d {} {}\\n\", cycle, me)", s, t));
       }
@@ -417,16 +420,6 @@ class Writer {
     return out.empty() ? "false" : "(" + out + ")";
   }
 
-  std::string finish_expr(std::string_view s) const {
-    std::string out;
-    for (std::size_t i = 0; i < m_.steps.size(); ++i) {
-      bool has = std::any_of(m_.steps[i].trans.begin(), m_.steps[i].trans.end(),
-                             [](const TransInfo& t) { return t.kind == Kind::finish; });
-      if (has) out += fmt::format("{}{} == {}", out.empty() ? "" : " || ", s, i);
-    }
-    return out.empty() ? "false" : "(" + out + ")";
-  }
-
   void hear() {
     line("/* §7.3: what a receiver does with each message. */");
     line("inline hear(me, a, b) {");
@@ -437,8 +430,9 @@ class Writer {
     line("     :: else -> skip  /* a duplicate, or a second initiator: the first start wins */");
     line("     fi");
     line("  :: a == NEG -> if :: phase[me] == RUN && b == 1 -> leave(me, FIN) :: phase[me] == RUN && b != 1 -> leave(me, ABT) :: else -> skip fi");
-    line(fmt::format("  :: a == T && b == NEG -> if :: phase[me] == RUN && {} -> leave(me, FIN) :: else -> skip fi",
-                     finish_expr("step[me]")));
+    // The engine finishes on `T -1` in any step: a robot behind the lead
+    // learns that the play is over (docs/runtime.md §7.3).
+    line("  :: a == T && b == NEG -> if :: phase[me] == RUN -> leave(me, FIN) :: else -> skip fi");
     line("  :: a < T && b != NEG && a == step[me] -> if :: phase[me] == RUN && pend[me] == NONE -> take(me, a, b) :: else -> skip fi");
     line(fmt::format("  :: a < T && a != step[me] -> if"));
     line(fmt::format("     :: phase[me] == RUN && {} ->  /* I missed the stepChange */", succ_expr("step[me]", "a")));
@@ -460,7 +454,8 @@ class Writer {
     for (std::size_t t = 0; t < st.trans.size() && !some_sure; ++t) {
       const TransInfo& tr = st.trans[t];
       if (tr.cond == Truth::no) continue;
-      std::string guard = first_viable_seen ? "(!COOP)" : "true";
+      // A choice the cooperative world of `liveness` would not make sets `uncoop`.
+      std::string uncoop = first_viable_seen ? "uncoop = 1; " : "";
       first_viable_seen = true;
       some_sure = tr.cond == Truth::yes;
       std::string action;
@@ -469,16 +464,21 @@ class Writer {
           if (tr.target == kNone) continue;
           action = fmt::format("pend[{0}] = {1}; prog_age[{0}] = 0; qstep({0}, {2}, {3})", me, t, s, tr.target);
           if (m_.steps[tr.target].lead != me) {
-            action += fmt::format("; hoa[{0}] = {1}; hob[{0}] = {2}; holeft[{0}] = H", me, s, tr.target);
+            action += fmt::format("; hoa[{0}] = {1}; hob[{0}] = {2}; holeft[{0}] = H; horest[{0}] = 1", me, s, tr.target);
           }
           action += fmt::format("; printf(\"@e %d {} {} {}\\n\", cycle)", me, s, t);
           break;
         case Kind::finish: action = fmt::format("leave({0}, FIN); qstep({0}, T, NEG); qend({0}, NEG, 1)", me); break;
         case Kind::abort: action = fmt::format("leave({0}, ABT); qend({0}, NEG, NEG)", me); break;
       }
-      line(fmt::format("{}:: {} -> {}  /* {} ({}) */", indent, guard, action, tr.text, at(tr.range)));
+      // `@c` lines record the world's choices for `simulate --replay`.
+      line(fmt::format("{}:: true -> printf(\"@c %d {} d {}\\n\", cycle); {}{}  /* {} ({}) */", indent, me, t, uncoop,
+                       action, tr.text, at(tr.range)));
     }
-    if (!some_sure) line(fmt::format("{}:: {} -> skip  /* no condition holds */", indent, first_viable_seen ? "(!COOP)" : "true"));
+    if (!some_sure) {
+      line(fmt::format("{}:: true -> printf(\"@c %d {} d 255\\n\", cycle){}  /* no condition holds */", indent, me,
+                       first_viable_seen ? "; uncoop = 1" : ""));
+    }
     line(fmt::format("{}fi", indent));
   }
 
@@ -493,8 +493,10 @@ class Writer {
     std::string act = fmt::format("enter({}, {}); {}", me, n, announce);
     line(fmt::format("{}/* §6.1.5: I lead {}: I enter it when its condition holds */", indent, step_name(n)));
     line(fmt::format("{}if", indent));
-    if (next.entry != Truth::no) line(fmt::format("{}:: true -> {}", indent, act));
-    if (next.entry != Truth::yes) line(fmt::format("{}:: {} -> skip", indent, next.entry == Truth::no ? "true" : "(!COOP)"));
+    if (next.entry != Truth::no) line(fmt::format("{}:: true -> printf(\"@c %d {} n 1\\n\", cycle); {}", indent, me, act));
+    if (next.entry != Truth::yes) {
+      line(fmt::format("{}:: true -> printf(\"@c %d {} n 0\\n\", cycle){}", indent, me, next.entry == Truth::no ? "" : "; uncoop = 1"));
+    }
     line(fmt::format("{}fi", indent));
   }
 
@@ -549,9 +551,9 @@ class Writer {
       std::string indent = "        ";
       if (st.lead == me && m_.abort_cond != Truth::no) {
         line(indent + "if");
-        line(fmt::format("{}:: {} -> leave({}, ABT); qend({}, NEG, NEG)  /* §6.1.3: the abortCond holds */", indent,
-                         m_.abort_cond == Truth::yes ? "true" : "(!COOP)", me, me));
-        if (m_.abort_cond != Truth::yes) line(indent + ":: true ->");
+        line(fmt::format("{}:: true -> printf(\"@c %d {} a 1\\n\", cycle); {}leave({}, ABT); qend({}, NEG, NEG)  /* §6.1.3: the abortCond holds */",
+                         indent, me, m_.abort_cond == Truth::yes ? "" : "uncoop = 1; ", me, me));
+        if (m_.abort_cond != Truth::yes) line(fmt::format("{}:: true -> printf(\"@c %d {} a 0\\n\", cycle);", indent, me));
         indent += "   ";
       }
       if (st.lead == me && m_.abort_cond == Truth::yes) {
@@ -582,7 +584,10 @@ class Writer {
     line("     if");
     line(fmt::format("     :: o0c[{0}] > 0 -> sa[{0}] = o0a[{0}]; sb[{0}] = o0b[{0}]; said[{0}] = 1; o0c[{0}]--;", me));
     line(fmt::format("        if :: o0c[{0}] == 0 -> shift({0}) :: else -> skip fi", me));
-    line(fmt::format("     :: o0c[{0}] == 0 && holeft[{0}] % 2 == 1 -> sa[{0}] = hoa[{0}]; sb[{0}] = hob[{0}]; said[{0}] = 1  /* every other tick */", me));
+    // As the engine: the first tick the outbox is empty rests, then every other one says it.
+    line(fmt::format("     :: o0c[{0}] == 0 && holeft[{0}] > 0 ->  /* every other tick */", me));
+    line(fmt::format("        if :: !horest[{0}] -> sa[{0}] = hoa[{0}]; sb[{0}] = hob[{0}]; said[{0}] = 1 :: else -> skip fi;", me));
+    line(fmt::format("        horest[{0}] = !horest[{0}]", me));
     line("     :: else -> skip");
     line("     fi;");
     line(fmt::format("     turn = {} }}", me + 1));
@@ -605,10 +610,10 @@ class Writer {
         std::string trace = fmt::format("printf(\"@m %d {} {} %d %d ", s, r);
         line("        if");
         line(fmt::format("        :: {}; {}0\\n\", cycle, sa[{}], sb[{}])", send, trace, s, s));
-        line(fmt::format("        :: LOSS >= 1 -> {}1\\n\", cycle, sa[{}], sb[{}])  /* lost */", trace, s, s));
-        line(fmt::format("        :: LOSS >= 2 -> {0}; {0}; {1}2\\n\", cycle, sa[{2}], sb[{2}])  /* duplicated */", send, trace, s));
+        line(fmt::format("        :: LOSS >= 1 -> uncoop = 1; {}1\\n\", cycle, sa[{}], sb[{}])  /* lost */", trace, s, s));
+        line(fmt::format("        :: LOSS >= 2 -> uncoop = 1; {0}; {0}; {1}2\\n\", cycle, sa[{2}], sb[{2}])  /* duplicated */", send, trace, s));
         line("#if LOSS == 3");
-        line(fmt::format("        :: !nlate[{1}] -> na[{1}] = sa[{0}]; nb[{1}] = sb[{0}]; nlate[{1}] = 1; {2}3\\n\", cycle, sa[{0}], sb[{0}])  /* delayed */",
+        line(fmt::format("        :: !nlate[{1}] -> uncoop = 1; na[{1}] = sa[{0}]; nb[{1}] = sb[{0}]; nlate[{1}] = 1; {2}3\\n\", cycle, sa[{0}], sb[{0}])  /* delayed */",
                          s, r, trace));
         line("#endif");
         line("        fi;");
@@ -644,7 +649,7 @@ class Writer {
       line("        fi");
       line("     :: else -> skip");
       line("     fi;");
-      line(fmt::format("     if :: holeft[{0}] > 0 -> holeft[{0}]-- ; if :: holeft[{0}] == 0 -> hoa[{0}] = 0; hob[{0}] = 0 :: else -> skip fi :: else -> skip fi;", r));
+      line(fmt::format("     if :: holeft[{0}] > 0 -> holeft[{0}]-- ; if :: holeft[{0}] == 0 -> hoa[{0}] = 0; hob[{0}] = 0; horest[{0}] = 0 :: else -> skip fi :: else -> skip fi;", r));
       line(fmt::format("     if :: stale[{0}] > 0 && stale[{0}] <= R + 1 -> stale[{0}]++ :: else -> skip fi;", r));
     }
     std::string idle, silent;
@@ -654,6 +659,7 @@ class Writer {
     }
     line("     /* the properties' flags (docs/verification.md) */");
     for (const std::string& p : properties_) line("     " + p + ";");
+    line("     printf(\"@t %d\\n\", cycle);  /* the end of a cycle, for the trail file */");
     line("     cycle++;");
     line("     /* nothing can happen any more: nobody in the setplay, nothing left to say or hear */");
     line(fmt::format("     quiet = ({}{}", idle.empty() ? "true" : idle, silent));
@@ -718,7 +724,10 @@ class Writer {
     line("ltl bounded_leaving { [] !waits_late }");
     line("ltl no_split { [] !split }");
     line("ltl directive_safety { [] !stale_kept }");
-    line("ltl liveness { <> all_finished }  /* meaningful with COOP 1 and LOSS 0 */");
+    // In the cooperative world (a perfect channel, every condition a lead
+    // evaluates holds, the abortCond does not) every participant finishes:
+    // a run that leaves that world sets `uncoop`, which satisfies the formula.
+    line("ltl liveness { <> (uncoop || all_finished) }");
   }
 
   const ir::Setplay& sp_;
@@ -741,9 +750,11 @@ const std::vector<PromelaProperty>& promela_properties() {
   return properties;
 }
 
-PromelaLayout promela_layout(const ir::Setplay& setplay) {
+PromelaLayout promela_layout(const ir::Setplay& setplay, const PromelaOptions& options) {
   PromelaLayout layout;
-  Model m = build(setplay, PromelaOptions{});
+  Model m = build(setplay, options);
+  layout.cap = m.cap;
+  layout.repeat = repeat_ticks(options);
   layout.robots = m.robots;
   std::int64_t largest = -1;
   for (const StepInfo& s : m.steps) {
@@ -753,6 +764,12 @@ PromelaLayout promela_layout(const ir::Setplay& setplay) {
   }
   layout.terminal_id = largest + 1;
   return layout;
+}
+
+std::optional<bool> promela_constant(const ir::Condition& condition) {
+  Truth t = truth(condition);
+  if (t == Truth::maybe) return std::nullopt;
+  return t == Truth::yes;
 }
 
 std::string write_promela(const ir::Setplay& setplay, const PromelaOptions& options) {

@@ -4,12 +4,9 @@
 #ifndef LOSS
 #define LOSS 0  /* 0 none, 1 drop, 2 drop or duplicate, 3 drop, duplicate or delay one cycle */
 #endif
-#ifndef COOP
-#define COOP 0  /* 1: the cooperative world of `liveness`: conditions hold, abortCond does not */
-#endif
 #define N 3        /* robots, one per :players entry */
 #define T 3        /* the terminal pseudo-step (§7.1), announced as id 3 */
-#define R 2        /* copies of every message (§6.3) */
+#define R 2        /* ticks every message is said: its 2 copies (§6.3) at 1 a tick */
 #define H 10        /* hand-over window in ticks (§6.3): 10 time units */
 /* One tick is 1 time unit(s) of the league; times are rounded up to ticks. */
 #define CAP 72      /* ages stop here: above every time compared with */
@@ -40,13 +37,14 @@ byte entry_age[N]; byte prog_age[N];
 /* the outbox: up to two messages with copies left; the hand-over repetition (§6.3) */
 byte o0a[N]; byte o0b[N]; byte o0c[N]; byte o1a[N]; byte o1b[N]; byte o1c[N];
 byte o2a[N]; byte o2b[N]; byte o2c[N]; byte o3a[N]; byte o3b[N]; byte o3c[N];
-byte hoa[N]; byte hob[N]; byte holeft[N];
+byte hoa[N]; byte hob[N]; byte holeft[N]; bool horest[N];  /* horest: skip the next chance (§6.3) */
 /* what each robot says this cycle, delivered by the clock */
 byte sa[N]; byte sb[N]; bool said[N];
 /* directive safety: ticks a robot has kept directives its lead has left (0: not stale) */
 byte stale[N];
 byte turn; bool quiet; bool started;
 bool split; bool all_finished; bool waits_late; bool stale_kept;  /* the properties' flags */
+bool uncoop;  /* the run has left the cooperative world of `liveness` */
 hidden short cycle;  /* for the trace only: not part of the state */
 chan inbox[N] = [8] of { byte, byte };
 #if LOSS == 3
@@ -101,7 +99,7 @@ inline mark_stale(me) {
 inline leave(me, outcome) {
   mark_stale(me);
   phase[me] = outcome; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0;
-  holeft[me] = 0; hoa[me] = 0; hob[me] = 0;
+  holeft[me] = 0; hoa[me] = 0; hob[me] = 0; horest[me] = 0;
   printf("@p %d %d %d %d\n", cycle, me, outcome, step[me])
 }
 
@@ -109,7 +107,7 @@ inline leave(me, outcome) {
 inline enter(me, n) {
   mark_stale(me);
   step[me] = n; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0;
-  holeft[me] = 0; hoa[me] = 0; hob[me] = 0;
+  holeft[me] = 0; hoa[me] = 0; hob[me] = 0; horest[me] = 0;
   printf("@e %d %d %d\n", cycle, me, n);
   if
   :: else -> skip
@@ -119,9 +117,9 @@ inline enter(me, n) {
 /* A receiver learns `c n` (§7.3): the first transition of step c to n becomes pending. */
 inline take(me, c, n) {
   if
-  :: c == 0 && n == 1 -> pend[me] = 0; prog_age[me] = 0; holeft[me] = 0; if :: (me == 0 || me == 1) && !(phase[0] == RUN && step[0] == 0 && pend[0] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 1 (11:9) */
+  :: c == 0 && n == 1 -> pend[me] = 0; prog_age[me] = 0; holeft[me] = 0; horest[me] = 0; if :: (me == 0 || me == 1) && !(phase[0] == RUN && step[0] == 0 && pend[0] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 1 (11:9) */
      printf("@e %d %d 0 0\n", cycle, me)
-  :: c == 1 && n == 2 -> pend[me] = 0; prog_age[me] = 0; holeft[me] = 0; if :: (me == 1 || me == 2) && !(phase[1] == RUN && step[1] == 1 && pend[1] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 2 (22:9) */
+  :: c == 1 && n == 2 -> pend[me] = 0; prog_age[me] = 0; holeft[me] = 0; horest[me] = 0; if :: (me == 1 || me == 2) && !(phase[1] == RUN && step[1] == 1 && pend[1] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 2 (22:9) */
      printf("@e %d %d 1 0\n", cycle, me)
   :: else -> skip
   fi
@@ -136,7 +134,7 @@ inline hear(me, a, b) {
      :: else -> skip  /* a duplicate, or a second initiator: the first start wins */
      fi
   :: a == NEG -> if :: phase[me] == RUN && b == 1 -> leave(me, FIN) :: phase[me] == RUN && b != 1 -> leave(me, ABT) :: else -> skip fi
-  :: a == T && b == NEG -> if :: phase[me] == RUN && (step[me] == 2) -> leave(me, FIN) :: else -> skip fi
+  :: a == T && b == NEG -> if :: phase[me] == RUN -> leave(me, FIN) :: else -> skip fi
   :: a < T && b != NEG && a == step[me] -> if :: phase[me] == RUN && pend[me] == NONE -> take(me, a, b) :: else -> skip fi
   :: a < T && a != step[me] -> if
      :: phase[me] == RUN && ((step[me] == 0 && (a == 1)) || (step[me] == 1 && (a == 2))) ->  /* I missed the stepChange */
@@ -167,8 +165,8 @@ active proctype robot0_cornerP() {
         if
         :: pend[0] == NONE && entry_age[0] >= 15 ->  /* §6.1.4: waitTime is over */
            if
-           :: true -> pend[0] = 0; prog_age[0] = 0; qstep(0, 0, 1); hoa[0] = 0; hob[0] = 1; holeft[0] = H; printf("@e %d 0 0 0\n", cycle)  /* nextStep 1 (11:9) */
-           :: (!COOP) -> skip  /* no condition holds */
+           :: true -> printf("@c %d 0 d 0\n", cycle); pend[0] = 0; prog_age[0] = 0; qstep(0, 0, 1); hoa[0] = 0; hob[0] = 1; holeft[0] = H; horest[0] = 1; printf("@e %d 0 0 0\n", cycle)  /* nextStep 1 (11:9) */
+           :: true -> printf("@c %d 0 d 255\n", cycle); uncoop = 1  /* no condition holds */
            fi
         :: else -> skip
         fi
@@ -179,7 +177,9 @@ active proctype robot0_cornerP() {
      if
      :: o0c[0] > 0 -> sa[0] = o0a[0]; sb[0] = o0b[0]; said[0] = 1; o0c[0]--;
         if :: o0c[0] == 0 -> shift(0) :: else -> skip fi
-     :: o0c[0] == 0 && holeft[0] % 2 == 1 -> sa[0] = hoa[0]; sb[0] = hob[0]; said[0] = 1  /* every other tick */
+     :: o0c[0] == 0 && holeft[0] > 0 ->  /* every other tick */
+        if :: !horest[0] -> sa[0] = hoa[0]; sb[0] = hob[0]; said[0] = 1 :: else -> skip fi;
+        horest[0] = !horest[0]
      :: else -> skip
      fi;
      turn = 1 }
@@ -206,8 +206,8 @@ active proctype robot1_receiver() {
         :: pend[1] == 0 ->
            /* §6.1.5: I lead step 1 (16:5): I enter it when its condition holds */
            if
-           :: true -> enter(1, 1); qstep(1, 1, NEG)
-           :: (!COOP) -> skip
+           :: true -> printf("@c %d 1 n 1\n", cycle); enter(1, 1); qstep(1, 1, NEG)
+           :: true -> printf("@c %d 1 n 0\n", cycle); uncoop = 1
            fi
         :: else -> skip
         fi
@@ -215,8 +215,8 @@ active proctype robot1_receiver() {
         if
         :: pend[1] == NONE && entry_age[1] >= 5 ->  /* §6.1.4: waitTime is over */
            if
-           :: true -> pend[1] = 0; prog_age[1] = 0; qstep(1, 1, 2); hoa[1] = 1; hob[1] = 2; holeft[1] = H; printf("@e %d 1 1 0\n", cycle)  /* nextStep 2 (22:9) */
-           :: (!COOP) -> skip  /* no condition holds */
+           :: true -> printf("@c %d 1 d 0\n", cycle); pend[1] = 0; prog_age[1] = 0; qstep(1, 1, 2); hoa[1] = 1; hob[1] = 2; holeft[1] = H; horest[1] = 1; printf("@e %d 1 1 0\n", cycle)  /* nextStep 2 (22:9) */
+           :: true -> printf("@c %d 1 d 255\n", cycle); uncoop = 1  /* no condition holds */
            fi
         :: else -> skip
         fi
@@ -227,7 +227,9 @@ active proctype robot1_receiver() {
      if
      :: o0c[1] > 0 -> sa[1] = o0a[1]; sb[1] = o0b[1]; said[1] = 1; o0c[1]--;
         if :: o0c[1] == 0 -> shift(1) :: else -> skip fi
-     :: o0c[1] == 0 && holeft[1] % 2 == 1 -> sa[1] = hoa[1]; sb[1] = hob[1]; said[1] = 1  /* every other tick */
+     :: o0c[1] == 0 && holeft[1] > 0 ->  /* every other tick */
+        if :: !horest[1] -> sa[1] = hoa[1]; sb[1] = hob[1]; said[1] = 1 :: else -> skip fi;
+        horest[1] = !horest[1]
      :: else -> skip
      fi;
      turn = 2 }
@@ -254,8 +256,8 @@ active proctype robot2_shooter() {
         :: pend[2] == 0 ->
            /* §6.1.5: I lead step 2 (27:5): I enter it when its condition holds */
            if
-           :: true -> enter(2, 2); qstep(2, 2, NEG)
-           :: (!COOP) -> skip
+           :: true -> printf("@c %d 2 n 1\n", cycle); enter(2, 2); qstep(2, 2, NEG)
+           :: true -> printf("@c %d 2 n 0\n", cycle); uncoop = 1
            fi
         :: else -> skip
         fi
@@ -263,8 +265,8 @@ active proctype robot2_shooter() {
         if
         :: pend[2] == NONE && entry_age[2] >= 0 ->  /* §6.1.4: waitTime is over */
            if
-           :: true -> leave(2, FIN); qstep(2, T, NEG); qend(2, NEG, 1)  /* finish (33:9) */
-           :: (!COOP) -> skip  /* no condition holds */
+           :: true -> printf("@c %d 2 d 0\n", cycle); leave(2, FIN); qstep(2, T, NEG); qend(2, NEG, 1)  /* finish (33:9) */
+           :: true -> printf("@c %d 2 d 255\n", cycle); uncoop = 1  /* no condition holds */
            fi
         :: else -> skip
         fi
@@ -275,7 +277,9 @@ active proctype robot2_shooter() {
      if
      :: o0c[2] > 0 -> sa[2] = o0a[2]; sb[2] = o0b[2]; said[2] = 1; o0c[2]--;
         if :: o0c[2] == 0 -> shift(2) :: else -> skip fi
-     :: o0c[2] == 0 && holeft[2] % 2 == 1 -> sa[2] = hoa[2]; sb[2] = hob[2]; said[2] = 1  /* every other tick */
+     :: o0c[2] == 0 && holeft[2] > 0 ->  /* every other tick */
+        if :: !horest[2] -> sa[2] = hoa[2]; sb[2] = hob[2]; said[2] = 1 :: else -> skip fi;
+        horest[2] = !horest[2]
      :: else -> skip
      fi;
      turn = 3 }
@@ -290,18 +294,18 @@ active proctype clock() {
      if :: said[0] ->
         if
         :: inbox[1]!sa[0],sb[0]; printf("@m %d 0 1 %d %d 0\n", cycle, sa[0], sb[0])
-        :: LOSS >= 1 -> printf("@m %d 0 1 %d %d 1\n", cycle, sa[0], sb[0])  /* lost */
-        :: LOSS >= 2 -> inbox[1]!sa[0],sb[0]; inbox[1]!sa[0],sb[0]; printf("@m %d 0 1 %d %d 2\n", cycle, sa[0], sb[0])  /* duplicated */
+        :: LOSS >= 1 -> uncoop = 1; printf("@m %d 0 1 %d %d 1\n", cycle, sa[0], sb[0])  /* lost */
+        :: LOSS >= 2 -> uncoop = 1; inbox[1]!sa[0],sb[0]; inbox[1]!sa[0],sb[0]; printf("@m %d 0 1 %d %d 2\n", cycle, sa[0], sb[0])  /* duplicated */
 #if LOSS == 3
-        :: !nlate[1] -> na[1] = sa[0]; nb[1] = sb[0]; nlate[1] = 1; printf("@m %d 0 1 %d %d 3\n", cycle, sa[0], sb[0])  /* delayed */
+        :: !nlate[1] -> uncoop = 1; na[1] = sa[0]; nb[1] = sb[0]; nlate[1] = 1; printf("@m %d 0 1 %d %d 3\n", cycle, sa[0], sb[0])  /* delayed */
 #endif
         fi;
         if
         :: inbox[2]!sa[0],sb[0]; printf("@m %d 0 2 %d %d 0\n", cycle, sa[0], sb[0])
-        :: LOSS >= 1 -> printf("@m %d 0 2 %d %d 1\n", cycle, sa[0], sb[0])  /* lost */
-        :: LOSS >= 2 -> inbox[2]!sa[0],sb[0]; inbox[2]!sa[0],sb[0]; printf("@m %d 0 2 %d %d 2\n", cycle, sa[0], sb[0])  /* duplicated */
+        :: LOSS >= 1 -> uncoop = 1; printf("@m %d 0 2 %d %d 1\n", cycle, sa[0], sb[0])  /* lost */
+        :: LOSS >= 2 -> uncoop = 1; inbox[2]!sa[0],sb[0]; inbox[2]!sa[0],sb[0]; printf("@m %d 0 2 %d %d 2\n", cycle, sa[0], sb[0])  /* duplicated */
 #if LOSS == 3
-        :: !nlate[2] -> na[2] = sa[0]; nb[2] = sb[0]; nlate[2] = 1; printf("@m %d 0 2 %d %d 3\n", cycle, sa[0], sb[0])  /* delayed */
+        :: !nlate[2] -> uncoop = 1; na[2] = sa[0]; nb[2] = sb[0]; nlate[2] = 1; printf("@m %d 0 2 %d %d 3\n", cycle, sa[0], sb[0])  /* delayed */
 #endif
         fi;
         said[0] = 0; sa[0] = 0; sb[0] = 0
@@ -310,18 +314,18 @@ active proctype clock() {
      if :: said[1] ->
         if
         :: inbox[0]!sa[1],sb[1]; printf("@m %d 1 0 %d %d 0\n", cycle, sa[1], sb[1])
-        :: LOSS >= 1 -> printf("@m %d 1 0 %d %d 1\n", cycle, sa[1], sb[1])  /* lost */
-        :: LOSS >= 2 -> inbox[0]!sa[1],sb[1]; inbox[0]!sa[1],sb[1]; printf("@m %d 1 0 %d %d 2\n", cycle, sa[1], sb[1])  /* duplicated */
+        :: LOSS >= 1 -> uncoop = 1; printf("@m %d 1 0 %d %d 1\n", cycle, sa[1], sb[1])  /* lost */
+        :: LOSS >= 2 -> uncoop = 1; inbox[0]!sa[1],sb[1]; inbox[0]!sa[1],sb[1]; printf("@m %d 1 0 %d %d 2\n", cycle, sa[1], sb[1])  /* duplicated */
 #if LOSS == 3
-        :: !nlate[0] -> na[0] = sa[1]; nb[0] = sb[1]; nlate[0] = 1; printf("@m %d 1 0 %d %d 3\n", cycle, sa[1], sb[1])  /* delayed */
+        :: !nlate[0] -> uncoop = 1; na[0] = sa[1]; nb[0] = sb[1]; nlate[0] = 1; printf("@m %d 1 0 %d %d 3\n", cycle, sa[1], sb[1])  /* delayed */
 #endif
         fi;
         if
         :: inbox[2]!sa[1],sb[1]; printf("@m %d 1 2 %d %d 0\n", cycle, sa[1], sb[1])
-        :: LOSS >= 1 -> printf("@m %d 1 2 %d %d 1\n", cycle, sa[1], sb[1])  /* lost */
-        :: LOSS >= 2 -> inbox[2]!sa[1],sb[1]; inbox[2]!sa[1],sb[1]; printf("@m %d 1 2 %d %d 2\n", cycle, sa[1], sb[1])  /* duplicated */
+        :: LOSS >= 1 -> uncoop = 1; printf("@m %d 1 2 %d %d 1\n", cycle, sa[1], sb[1])  /* lost */
+        :: LOSS >= 2 -> uncoop = 1; inbox[2]!sa[1],sb[1]; inbox[2]!sa[1],sb[1]; printf("@m %d 1 2 %d %d 2\n", cycle, sa[1], sb[1])  /* duplicated */
 #if LOSS == 3
-        :: !nlate[2] -> na[2] = sa[1]; nb[2] = sb[1]; nlate[2] = 1; printf("@m %d 1 2 %d %d 3\n", cycle, sa[1], sb[1])  /* delayed */
+        :: !nlate[2] -> uncoop = 1; na[2] = sa[1]; nb[2] = sb[1]; nlate[2] = 1; printf("@m %d 1 2 %d %d 3\n", cycle, sa[1], sb[1])  /* delayed */
 #endif
         fi;
         said[1] = 0; sa[1] = 0; sb[1] = 0
@@ -330,18 +334,18 @@ active proctype clock() {
      if :: said[2] ->
         if
         :: inbox[0]!sa[2],sb[2]; printf("@m %d 2 0 %d %d 0\n", cycle, sa[2], sb[2])
-        :: LOSS >= 1 -> printf("@m %d 2 0 %d %d 1\n", cycle, sa[2], sb[2])  /* lost */
-        :: LOSS >= 2 -> inbox[0]!sa[2],sb[2]; inbox[0]!sa[2],sb[2]; printf("@m %d 2 0 %d %d 2\n", cycle, sa[2], sb[2])  /* duplicated */
+        :: LOSS >= 1 -> uncoop = 1; printf("@m %d 2 0 %d %d 1\n", cycle, sa[2], sb[2])  /* lost */
+        :: LOSS >= 2 -> uncoop = 1; inbox[0]!sa[2],sb[2]; inbox[0]!sa[2],sb[2]; printf("@m %d 2 0 %d %d 2\n", cycle, sa[2], sb[2])  /* duplicated */
 #if LOSS == 3
-        :: !nlate[0] -> na[0] = sa[2]; nb[0] = sb[2]; nlate[0] = 1; printf("@m %d 2 0 %d %d 3\n", cycle, sa[2], sb[2])  /* delayed */
+        :: !nlate[0] -> uncoop = 1; na[0] = sa[2]; nb[0] = sb[2]; nlate[0] = 1; printf("@m %d 2 0 %d %d 3\n", cycle, sa[2], sb[2])  /* delayed */
 #endif
         fi;
         if
         :: inbox[1]!sa[2],sb[2]; printf("@m %d 2 1 %d %d 0\n", cycle, sa[2], sb[2])
-        :: LOSS >= 1 -> printf("@m %d 2 1 %d %d 1\n", cycle, sa[2], sb[2])  /* lost */
-        :: LOSS >= 2 -> inbox[1]!sa[2],sb[2]; inbox[1]!sa[2],sb[2]; printf("@m %d 2 1 %d %d 2\n", cycle, sa[2], sb[2])  /* duplicated */
+        :: LOSS >= 1 -> uncoop = 1; printf("@m %d 2 1 %d %d 1\n", cycle, sa[2], sb[2])  /* lost */
+        :: LOSS >= 2 -> uncoop = 1; inbox[1]!sa[2],sb[2]; inbox[1]!sa[2],sb[2]; printf("@m %d 2 1 %d %d 2\n", cycle, sa[2], sb[2])  /* duplicated */
 #if LOSS == 3
-        :: !nlate[1] -> na[1] = sa[2]; nb[1] = sb[2]; nlate[1] = 1; printf("@m %d 2 1 %d %d 3\n", cycle, sa[2], sb[2])  /* delayed */
+        :: !nlate[1] -> uncoop = 1; na[1] = sa[2]; nb[1] = sb[2]; nlate[1] = 1; printf("@m %d 2 1 %d %d 3\n", cycle, sa[2], sb[2])  /* delayed */
 #endif
         fi;
         said[2] = 0; sa[2] = 0; sb[2] = 0
@@ -366,7 +370,7 @@ active proctype clock() {
         fi
      :: else -> skip
      fi;
-     if :: holeft[0] > 0 -> holeft[0]-- ; if :: holeft[0] == 0 -> hoa[0] = 0; hob[0] = 0 :: else -> skip fi :: else -> skip fi;
+     if :: holeft[0] > 0 -> holeft[0]-- ; if :: holeft[0] == 0 -> hoa[0] = 0; hob[0] = 0; horest[0] = 0 :: else -> skip fi :: else -> skip fi;
      if :: stale[0] > 0 && stale[0] <= R + 1 -> stale[0]++ :: else -> skip fi;
      if :: phase[1] == RUN ->
         if
@@ -377,7 +381,7 @@ active proctype clock() {
         fi
      :: else -> skip
      fi;
-     if :: holeft[1] > 0 -> holeft[1]-- ; if :: holeft[1] == 0 -> hoa[1] = 0; hob[1] = 0 :: else -> skip fi :: else -> skip fi;
+     if :: holeft[1] > 0 -> holeft[1]-- ; if :: holeft[1] == 0 -> hoa[1] = 0; hob[1] = 0; horest[1] = 0 :: else -> skip fi :: else -> skip fi;
      if :: stale[1] > 0 && stale[1] <= R + 1 -> stale[1]++ :: else -> skip fi;
      if :: phase[2] == RUN ->
         if
@@ -388,13 +392,14 @@ active proctype clock() {
         fi
      :: else -> skip
      fi;
-     if :: holeft[2] > 0 -> holeft[2]-- ; if :: holeft[2] == 0 -> hoa[2] = 0; hob[2] = 0 :: else -> skip fi :: else -> skip fi;
+     if :: holeft[2] > 0 -> holeft[2]-- ; if :: holeft[2] == 0 -> hoa[2] = 0; hob[2] = 0; horest[2] = 0 :: else -> skip fi :: else -> skip fi;
      if :: stale[2] > 0 && stale[2] <= R + 1 -> stale[2]++ :: else -> skip fi;
      /* the properties' flags (docs/verification.md) */
      split = (phase[0] == FIN || phase[1] == FIN || phase[2] == FIN) && (phase[0] == ABT || phase[1] == ABT || phase[2] == ABT);
      all_finished = (phase[0] == FIN && phase[1] == FIN && phase[2] == FIN);
      waits_late = ((phase[0] == RUN && step[0] == 0 && pend[0] == 0 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 1 && pend[0] == NONE && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 1 && pend[0] == 0 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 2 && pend[0] == NONE && prog_age[0] > 70) || (phase[1] == RUN && step[1] == 0 && pend[1] == NONE && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 1 && pend[1] == 0 && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 2 && pend[1] == NONE && prog_age[1] > 70) || (phase[2] == RUN && step[2] == 0 && pend[2] == NONE && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 0 && pend[2] == 0 && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 1 && pend[2] == NONE && prog_age[2] > 70));
      stale_kept = (stale[0] > R + 1 || stale[1] > R + 1 || stale[2] > R + 1);
+     printf("@t %d\n", cycle);  /* the end of a cycle, for the trail file */
      cycle++;
      /* nothing can happen any more: nobody in the setplay, nothing left to say or hear */
      quiet = (phase[0] != RUN && phase[1] != RUN && phase[2] != RUN && o0c[0] == 0 && len(inbox[0]) == 0 && o0c[1] == 0 && len(inbox[1]) == 0 && o0c[2] == 0 && len(inbox[2]) == 0
@@ -412,4 +417,4 @@ ltl termination { <> quiet }
 ltl bounded_leaving { [] !waits_late }
 ltl no_split { [] !split }
 ltl directive_safety { [] !stale_kept }
-ltl liveness { <> all_finished }  /* meaningful with COOP 1 and LOSS 0 */
+ltl liveness { <> (uncoop || all_finished) }

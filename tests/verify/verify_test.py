@@ -6,8 +6,11 @@ models TOOL MODELS COUNT: `spin -a` accepts the model of every example's
     tests/verify/fig10-simpleCorner.pml (--update rewrites it) and is the
     same on a second run.
 faults TOOL: each playbook here is verified under its loss and gives the
-    outcome per property written below (with the reason).
-cli TOOL: usage errors, and the report formats.
+    outcome per property written below (with the reason); the trail of every
+    violation (--trail-dir) replays in the engine (`simulate --replay`) with
+    the same failure.
+cli TOOL: usage errors, the report formats, and a verify killed by a signal
+    leaves no temporary directory.
 Exits 77 (skipped) when spin or cc is missing.
 """
 import json
@@ -114,8 +117,8 @@ def models(tool, generator, count, update):
     return failures
 
 
-def verify(tool, path, loss):
-    r = run([tool, "verify", "--loss", loss, "--format", "json", path])
+def verify(tool, path, loss, trails):
+    r = run([tool, "verify", "--loss", loss, "--format", "json", "--trail-dir", trails, path])
     if r.returncode not in (0, 1):
         raise SystemExit(f"{path}: verify exited {r.returncode}:\n{r.stderr}{r.stdout}")
     report = json.loads(r.stdout)
@@ -125,25 +128,92 @@ def verify(tool, path, loss):
 
 def faults(tool):
     failures = []
+    with tempfile.TemporaryDirectory() as work:
+        for path, loss, expected in fault_cases():
+            failures += fault(tool, path, loss, expected, pathlib.Path(work) / path.stem)
+        failures += replay_refuses_other_versions(tool, pathlib.Path(work))
+    return failures
+
+
+def fault(tool, path, loss, expected, trails):
+    failures = []
+    got, code = verify(tool, path, loss, trails)
+    for prop in PROPERTIES:
+        want = expected.get(prop, "proved")
+        if got[prop]["status"] != want:
+            failures.append(f"{path.name} --loss {loss}: {prop} is {got[prop]['status']}, expected {want}")
+        if want == "violated" and not got[prop]["trail"]:
+            failures.append(f"{path.name}: {prop} is violated without a trail")
+    # no_split alone is a warning: the exit code says whether anything else failed
+    errors = [p for p in expected if p != "no_split"]
+    if code != (1 if errors else 0):
+        failures.append(f"{path.name}: exit code {code}")
+    severity = got["no_split"]["severity"]
+    if expected.get("no_split") and severity != "warning":
+        failures.append(f"{path.name}: no_split is reported as {severity}, not a warning")
+    failures += replay(tool, path, got)
+    return failures
+
+
+def fault_cases():
     cases = [(HERE / name if (HERE / name).exists() else EXAMPLES / name, loss, expected)
              for name, (loss, expected) in FAULTS.items()]
     cases.append((EXAMPLES / "fig10-simpleCorner.setplay", "drop", FIG10_DROP))
-    for path, loss, expected in cases:
-        got, code = verify(tool, path, loss)
-        for prop in PROPERTIES:
-            want = expected.get(prop, "proved")
-            if got[prop]["status"] != want:
-                failures.append(f"{path.name} --loss {loss}: {prop} is {got[prop]['status']}, expected {want}")
-            if want == "violated" and not got[prop]["trail"]:
-                failures.append(f"{path.name}: {prop} is violated without a trail")
-        # no_split alone is a warning: the exit code says whether anything else failed
-        errors = [p for p in expected if p != "no_split"]
-        if code != (1 if errors else 0):
-            failures.append(f"{path.name}: exit code {code}")
-        severity = got["no_split"]["severity"]
-        if expected.get("no_split") and severity != "warning":
-            failures.append(f"{path.name}: no_split is reported as {severity}, not a warning")
+    return cases
+
+
+def replay(tool, path, properties):
+    """Every violation's trail replays in the engine with the same failure."""
+    failures = []
+    for prop in properties.values():
+        if prop["status"] != "violated":
+            continue
+        trail = prop.get("trail_file")
+        if not trail or not pathlib.Path(trail).exists():
+            failures.append(f"{path.name}: {prop['name']} has no trail file")
+            continue
+        doc = json.loads(pathlib.Path(trail).read_text())
+        if doc["format"] != "setplaytool-trail" or doc["version"] != 1 or doc["property"] != prop["name"]:
+            failures.append(f"{path.name}: {prop['name']}: a trail file of another kind")
+        r = run([tool, "simulate", path, "--replay", trail])
+        print(f"{path.name} {prop['name']}: replayed, exit {r.returncode}")
+        if r.returncode != 0 or "the engine agrees" not in r.stdout:
+            failures.append(f"{path.name}: {prop['name']}: the engine does not agree (exit {r.returncode}):\n"
+                            f"{r.stdout[-3000:]}{r.stderr}")
     return failures
+
+
+def replay_refuses_other_versions(tool, work):
+    bad = work / "bad.json"
+    bad.write_text('{"format": "setplaytool-trail", "version": 99}')
+    r = run([tool, "simulate", EXAMPLES / "fig10-simpleCorner.setplay", "--replay", bad])
+    if r.returncode != 2 or "version 99" not in r.stderr:
+        return [f"replay of a trail of another version: exit {r.returncode}, {r.stderr!r}"]
+    return []
+
+
+def killed_leaves_nothing(tool):
+    """SIGTERM while pan.c compiles: the temporary directory goes with verify."""
+    import os
+    import signal
+    import time
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, TMPDIR=tmp)
+        p = subprocess.Popen([str(tool), "verify", EXAMPLES / "fig10-simpleCorner.setplay"], env=env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 60
+        while time.time() < deadline and not any(pathlib.Path(tmp).glob("setplaytool-verify-*/sp0/world/pan.c")):
+            time.sleep(0.05)
+        seen = any(pathlib.Path(tmp).glob("setplaytool-verify-*"))
+        p.send_signal(signal.SIGTERM)
+        p.wait(timeout=60)
+        time.sleep(0.2)
+        left = list(pathlib.Path(tmp).iterdir())
+        if not seen:
+            return ["killed verify: the temporary directory never appeared (the test cannot tell)"]
+        if p.returncode != -signal.SIGTERM:
+            return [f"killed verify: exit {p.returncode}, not killed by SIGTERM"]
+        return [f"killed verify left {[str(x) for x in left]}"] if left else []
 
 
 def cli(tool):
@@ -169,6 +239,7 @@ def cli(tool):
     r = run([tool, "verify", fig10], env={"PATH": "/nonexistent"})
     if r.returncode != 2 or "spin" not in r.stderr:
         failures.append(f"verify without spin: exit {r.returncode}, {r.stderr!r}")
+    failures += killed_leaves_nothing(tool)
     return failures
 
 

@@ -35,6 +35,8 @@ struct PromelaLayout {
   std::vector<std::int64_t> step_ids;     // index -> :id
   std::vector<std::optional<std::size_t>> lead;  // index -> robot
   std::int64_t terminal_id = 0;           // T = 1 + the largest id (§7.1)
+  int cap = 0;                            // CAP: where the ages stop (with the options given)
+  int repeat = 0;                         // R of the model: ticks a message is said
 };
 
 // The properties the model states as `ltl` formulas, in report order.
@@ -45,10 +47,13 @@ struct PromelaProperty {
 };
 const std::vector<PromelaProperty>& promela_properties();
 
-PromelaLayout promela_layout(const ir::Setplay& setplay);
+PromelaLayout promela_layout(const ir::Setplay& setplay, const PromelaOptions& options = {});
 // The tick that brings the largest time of the setplay (waitTime, abortTime,
 // the hand-over window) down to at most `ticks` ticks.
 int promela_auto_tick(const ir::Setplay& setplay, int handover, int ticks);
+// What the model decides about a condition: true or false in every world, or
+// nullopt when it is the world's choice (`simulate --replay` makes the same cut).
+std::optional<bool> promela_constant(const ir::Condition& condition);
 std::string write_promela(const ir::Setplay& setplay, const PromelaOptions& options = {});
 
 }  // namespace setplay
