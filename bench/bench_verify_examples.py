@@ -3,7 +3,7 @@
 and --loss drop; a Markdown table (docs/verification.md, "Results") of each
 setplay's properties, states (the largest of its pan runs), pan seconds,
 memory and the wall time of the whole verify run (which includes compiling
-pan.c twice)."""
+pan.c once)."""
 import json
 import pathlib
 import subprocess

@@ -77,7 +77,10 @@ Variant build_variant(const std::string& root, const std::string& name, const st
     v.error = "spin -a refused the model:\n" + generated.output;
     return v;
   }
-  std::vector<std::string> cc{"cc", "-O0", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
+  // clang compiles pan.c at -O0 about twice as fast as gcc (pan.m is tens of
+  // thousands of lines); the pan runs are short, so compile time is the cost.
+  const char* compiler = find_program("clang") ? "clang" : "cc";
+  std::vector<std::string> cc{compiler, "-O0", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
                               "-o", "pan", "pan.c"};
   ProcessResult compiled = run_process(cc, v.dir, 4 * o.time_limit);
   if (compiled.exit_code != 0) v.error = "cc could not compile pan.c:\n" + compiled.output;
@@ -291,7 +294,7 @@ int run_verify(int argc, char** argv) {
   }
   // Said before any work, so a missing tool is never mistaken for bad input.
   for (const char* tool : {"spin", "cc"}) {
-    if (!find_program(tool)) {
+    if (!find_program(tool) && !(std::string_view(tool) == "cc" && find_program("clang"))) {
       std::cerr << "setplaytool verify: error: `" << tool << "` is not installed (Debian packages spin and gcc; "
                 << "scripts/install-deps.sh installs them); `convert --to promela` writes the model without it\n";
       return kUsageOrIo;

@@ -15,6 +15,7 @@ packages=(
   python3-jsonschema  # tests: SARIF output against the official schema
   python3-rfc3987  # tests: lets jsonschema check the `uri` formats of SARIF
   spin gcc  # verify: the SPIN model checker and a C compiler for pan.c
+  clang  # verify: compiles pan.c about twice as fast as gcc at -O0 (cc without it)
   gcc-arm-none-eabi  # tests: the robots' reader built for a Cortex-M4
 )
 
