@@ -344,6 +344,7 @@ void Engine::enter(std::size_t step, double now) {
 void Engine::end(bool finished, int final_transition) {
   state_.phase = finished ? Phase::finished : Phase::aborted;
   state_.pending = static_cast<std::int16_t>(final_transition);
+  state_.handover_until = kNever;  // a robot out of the play no longer announces a step change
 }
 
 void Engine::run(const WorldModel& world, double now) {
