@@ -34,7 +34,7 @@ def measure(tool, text, loss):
         path = pathlib.Path(d) / "p.setplay"
         path.write_text(text)
         start = time.monotonic()
-        r = subprocess.run([tool, "verify", "--loss", loss, "--format", "json", "--time-limit", "120", str(path)],
+        r = subprocess.run([tool, "verify", "--loss", loss, "--format", "json", "--time-limit", "60", str(path)],
                            capture_output=True, text=True)
         wall = time.monotonic() - start
         props = json.loads(r.stdout)["setplays"][0]["properties"]

@@ -77,10 +77,11 @@ Variant build_variant(const std::string& root, const std::string& name, const st
     v.error = "spin -a refused the model:\n" + generated.output;
     return v;
   }
-  // clang compiles pan.c at -O0 about twice as fast as gcc (pan.m is tens of
-  // thousands of lines); the pan runs are short, so compile time is the cost.
+  // clang compiles pan.c about twice as fast as gcc (pan.m is tens of
+  // thousands of lines). -O1 costs a few seconds more than -O0 to compile
+  // and makes pan about twice as fast, which decides the large models.
   const char* compiler = find_program("clang") ? "clang" : "cc";
-  std::vector<std::string> cc{compiler, "-O0", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
+  std::vector<std::string> cc{compiler, "-O1", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
                               "-o", "pan", "pan.c"};
   ProcessResult compiled = run_process(cc, v.dir, 4 * o.time_limit);
   if (compiled.exit_code != 0) v.error = "cc could not compile pan.c:\n" + compiled.output;
@@ -254,7 +255,7 @@ int run_verify(int argc, char** argv) {
       ("repeat", po::value(&o.repeat)->value_name("R"), "copies of every message (default 2, docs/runtime.md §6.3)")
       ("handover", po::value(&o.handover)->value_name("H"), "ticks an old lead repeats a hand-over (default 10)")
       ("tick", po::value(&o.tick)->value_name("K|auto"),
-       "time units per model tick (default auto: the largest time becomes at most 8 ticks; 1 is exact time)")
+       "time units per model tick (default auto: the largest time in at most 8 ticks, every abortTime at least 2; 1 is exact time)")
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
       ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
       ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),

@@ -782,12 +782,23 @@ namespace setplay {
 
 int promela_auto_tick(const ir::Setplay& setplay, int handover, int ticks) {
   double largest = handover;
+  double shortest_abort = 0;
   for (const ir::Step& step : setplay.steps) {
     if (step.wait_time) largest = std::max(largest, step.wait_time->value);
-    if (step.abort_time) largest = std::max(largest, step.abort_time->value);
+    if (step.abort_time) {
+      largest = std::max(largest, step.abort_time->value);
+      if (step.abort_time->value > 0 && (shortest_abort == 0 || step.abort_time->value < shortest_abort)) {
+        shortest_abort = step.abort_time->value;
+      }
+    }
   }
   if (!(largest > ticks) || ticks < 1) return 1;
-  return static_cast<int>(std::min<double>(std::ceil(largest / ticks), 1000000));
+  double k = std::ceil(largest / ticks);
+  // Every abortTime at least two ticks: with one, the timer fires on the
+  // first tick after progress, before a lead's first decision, which the
+  // engine called every cycle makes long before (a false liveness alarm).
+  if (shortest_abort > 0) k = std::min(k, std::max(1.0, std::floor(shortest_abort / 2)));
+  return static_cast<int>(std::min<double>(k, 1000000));
 }
 
 }  // namespace setplay

@@ -49,7 +49,8 @@ const std::vector<PromelaProperty>& promela_properties();
 
 PromelaLayout promela_layout(const ir::Setplay& setplay, const PromelaOptions& options = {});
 // The tick that brings the largest time of the setplay (waitTime, abortTime,
-// the hand-over window) down to at most `ticks` ticks.
+// the hand-over window) down to at most `ticks` ticks, but no coarser than
+// half the shortest abortTime.
 int promela_auto_tick(const ir::Setplay& setplay, int handover, int ticks);
 // What the model decides about a condition: true or false in every world, or
 // nullopt when it is the world's choice (`simulate --replay` makes the same cut).
