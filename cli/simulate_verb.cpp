@@ -18,13 +18,15 @@ namespace {
 
 constexpr const char* kSynopsis =
     "simulate PLAYBOOK [--setplay NAME] [--scenario FILE] [--league L] [--seed N] [--loss P] [--delay K]\n"
-    "                   [--repeat R] [--runs N] [--trace text|json] [-o OUT.html]\n\n"
+    "                   [--repeat R] [--runs N] [--trace text|json] [-o OUT.html]\n"
+    "       setplaytool simulate PLAYBOOK --replay TRAIL [--setplay NAME]\n\n"
     "Runs a setplay with one engine per robot (setplay::runtime) in a deterministic kinematic world:\n"
     "a PREVIEW, not a physics engine (point robots at a top speed, a ball on straight lines, idealised\n"
     "skills). Robots share nothing and talk through a channel that loses (--loss), delays (--delay)\n"
     "and, in 2D, carries one message per team per cycle. Prints a trace, or with --runs a robustness\n"
     "table; -o also writes the run's animated replay (one HTML file that needs no network). Exit 1\n"
-    "when the setplay has errors, the scenario is bad, or an expectation fails";
+    "when the setplay has errors, the scenario is bad, or an expectation fails. --replay runs a\n"
+    "`verify --trail-dir` counterexample through the engine instead";
 
 }  // namespace
 
@@ -35,6 +37,7 @@ int run_simulate(int argc, char** argv) {
   double loss = 0;
   int delay = 0, repeat = 0;
   std::size_t runs = 1;
+  std::string replay;  // a verify trail (simulate_replay.hpp)
   po::options_description options("simulate options");
   po::positional_options_description positional;
   options.add_options()
@@ -51,6 +54,7 @@ int run_simulate(int argc, char** argv) {
       ("output,o", po::value(&output)->value_name("OUT.html"), "also write the run's animated replay (HTML, "
                                                                "self-contained), atomically; the trace still goes to "
                                                                "standard output");
+      ("replay", po::value(&replay)->value_name("TRAIL"), "replay a `verify --trail-dir` counterexample in the engine; exit 0 when it fails the same way");
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("simulate", kSynopsis, argc, argv, options, positional); code >= 0) return code;
   const auto usage = [](const std::string& message) {
@@ -58,6 +62,11 @@ int run_simulate(int argc, char** argv) {
     return kUsageOrIo;
   };
   if (common.paths.size() != 1) return usage("give exactly one PLAYBOOK");
+  if (!replay.empty()) {
+    if (!output.empty() || runs > 1 || !scenario_path.empty())
+      return usage("--replay takes its world from the trail: it cannot be used with -o, --runs or --scenario");
+    return run_replay(common, setplay_name, replay);
+  }
   if (trace != "text" && trace != "json") return usage("--trace must be text or json");
   if (!(loss >= 0 && loss <= 1)) return usage("--loss must be between 0 and 1");
   if (delay < 0 || delay > 1000) return usage("--delay must be 0..1000");
