@@ -90,6 +90,12 @@ with tempfile.TemporaryDirectory() as tmp:
         ((fig10, "-o", "-"), "setplaytool simulate: error: -o needs a file name: the trace goes to standard output\n"),
         ((fig10, "--scenario", fig10_scenario, "-o", fig10_scenario),
          f"setplaytool simulate: error: -o `{fig10_scenario}` is the scenario file\n"),
+        ((fig10, "--replay", kept, "-o", kept),
+         "setplaytool simulate: error: --replay takes its world from the trail: it cannot be used with -o, --runs "
+         "or --scenario\n"),
+        ((fig10, "--replay", kept, "--scenario", fig10_scenario),
+         "setplaytool simulate: error: --replay takes its world from the trail: it cannot be used with -o, --runs "
+         "or --scenario\n"),
     ]
     for args, stderr in usage_cases:
         r = run(*args)
