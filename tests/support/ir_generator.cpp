@@ -462,7 +462,8 @@ class Generator {
     sp.comments = comments(30);
     sp.name = fmt::format("{}{}", name(""), index);  // unique in the playbook
     if (rng_.chance(80)) sp.id = integer(static_cast<std::int64_t>(index) * 1000 + rng_.between(1, 999));
-    if (rng_.chance(10)) sp.id = integer(static_cast<std::int64_t>(index) + 2147483647 - 10);
+    // Ids near the top of the range; past the eleventh setplay they would leave it.
+    if (rng_.chance(10) && index <= 10) sp.id = integer(static_cast<std::int64_t>(index) + 2147483647 - 10);
     if (rng_.chance(40)) sp.invertible = sp.id.has_value() && rng_.chance(50);
     if (rng_.chance(30)) {
       static constexpr std::array<std::string_view, 6> kVersions = {"v3", "1", "2.50", "-1", "1e5", "draft_2"};
