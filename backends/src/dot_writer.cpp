@@ -1,9 +1,17 @@
 // DOT layout choices: HTML-like labels (so ids can be bold and every piece of
 // user text is escaped the same way), node names derived from positions
 // (`sp0_s1`) rather than ids, so duplicate or odd ids cannot clash.
+//
+// The shape is chosen so that `dot` stays fast at any size (docs/performance.md,
+// "State diagrams"): no node receives edges from many steps (a shared finish or
+// abort sink made dot's layout explode), so every finish, abort and missing
+// target is a small stub of its own, an abortTime is a line in its step, and
+// abortCond a note; transition labels are `xlabel`s, placed after the layout,
+// since real edge labels double the ranks and put a wide virtual node on every
+// long edge. One setplay is laid out without a cluster; several are clusters
+// that dot lays out one by one and packs (`pack`).
 #include "setplay/backends/dot_writer.hpp"
 
-#include <algorithm>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -18,6 +26,10 @@ namespace {
 
 constexpr std::string_view kGrey = "gray60";
 constexpr std::string_view kStuck = "firebrick";
+// After a bold or italic word: dot writes the rest of the line as an SVG
+// <text> of its own, and a plain leading space there is dropped by browsers
+// ("ifplaym ck_our"); a no-break space is kept.
+constexpr std::string_view kSpace = "&#160;";
 
 std::string row(std::string_view html, std::string_view align = "left") {
   return fmt::format("<tr><td align=\"{}\">{}</td></tr>", align, html);
@@ -36,13 +48,53 @@ std::string participant(const ir::Participation& p) {
 struct Names {
   std::size_t setplay;
   std::string step(std::size_t i) const { return fmt::format("sp{}_s{}", setplay, i); }
-  std::string finish() const { return fmt::format("sp{}_finish", setplay); }
-  std::string abort() const { return fmt::format("sp{}_abort", setplay); }
-  std::string missing(std::int64_t id) const { return fmt::format("sp{}_missing{}", setplay, id < 0 ? "m" + std::to_string(-id) : std::to_string(id)); }
+  // The stub a finish, abort or missing target of transition t of step i is.
+  std::string stub(std::size_t i, std::size_t t) const { return fmt::format("sp{}_s{}_t{}", setplay, i, t); }
   std::string start() const { return fmt::format("sp{}_start", setplay); }
-  std::string any() const { return fmt::format("sp{}_any", setplay); }
+  std::string abort_condition() const { return fmt::format("sp{}_abortcond", setplay); }
 };
 
+std::string italic_then(std::string_view word, std::string_view escaped_text) {
+  return fmt::format("<i>{}</i>{}{}", word, kSpace, escaped_text);
+}
+
+// Where a transition leads, as its row in the step says it.
+std::string destination(const ir::Transition& t) {
+  return ir::visit(Overload{[](const ir::NextStep& x) { return fmt::format("step {}", x.step.value); },
+                             [](const ir::Finish&) { return std::string("finish"); },
+                             [](const ir::Abort&) { return std::string("abort"); }},
+                    t.value);
+}
+
+const std::optional<ir::Condition>& condition_of(const ir::Transition& t) {
+  return ir::visit([](const auto& x) -> const std::optional<ir::Condition>& { return x.condition; }, t.value);
+}
+
+const std::optional<ir::DirectiveList>& directives_of(const ir::Transition& t) {
+  return ir::visit([](const auto& x) -> const std::optional<ir::DirectiveList>& { return x.directives; }, t.value);
+}
+
+// Transition `number`: where it leads and its condition on one line, then one
+// line per directive (the plain text, for tooltips, when `html` is false).
+std::string transition_text(const ir::Transition& t, std::size_t number, bool html) {
+  const auto& c = condition_of(t);
+  const std::string when = c ? shorttext::condition(*c) : std::string("always");
+  if (!html) {
+    std::string text = fmt::format("transition {} to {}: {}", number, destination(t), when);
+    if (const auto& d = directives_of(t)) {
+      for (const ir::Directive& x : d->items) text += "\n" + shorttext::directive(x);
+    }
+    return text;
+  }
+  std::string rows = row(fmt::format("<b>{}</b>{}to {}: {}", number, kSpace, destination(t), dot_html_escape(when)));
+  if (const auto& d = directives_of(t)) {
+    for (const ir::Directive& x : d->items) rows += row(fmt::format("{0}{0}{0}{1}", kSpace, dot_html_escape(shorttext::directive(x))));
+  }
+  return rows;
+}
+
+// The step, then its transitions below a line: the edges leaving it carry only
+// their numbers, so that the layout needs no room for long edge labels.
 std::string step_label(const ir::Step& step, const DotStepFacts& facts) {
   std::string rows = row(fmt::format("<b>step {}</b>", step.id.value));
   rows += row("lead: " + dot_html_escape(shorttext::player(step.lead_player)));
@@ -50,23 +102,16 @@ std::string step_label(const ir::Step& step, const DotStepFacts& facts) {
   if (step.wait_time) timing += "wait " + ir::format_number(step.wait_time->value);
   if (step.abort_time && step.abort_time->value != 0) {
     if (!timing.empty()) timing += ", ";
-    timing += "abort " + ir::format_number(step.abort_time->value);
+    timing += "abort after " + ir::format_number(step.abort_time->value);
   }
   if (!timing.empty()) rows += row(dot_html_escape(timing));
-  if (step.condition) rows += row("<i>if</i> " + dot_html_escape(shorttext::condition(*step.condition)));
+  if (step.condition) rows += row(italic_then("if", dot_html_escape(shorttext::condition(*step.condition))));
   for (const ir::Participation& p : step.participants) rows += row(dot_html_escape(participant(p)));
   if (!facts.reachable) rows += row("<i>unreachable</i>");
   else if (!facts.can_finish) rows += row("<b>no path to finish</b>");
-  return table(rows);
-}
-
-// The condition on the first line, then one line per directive.
-std::string edge_label(const std::optional<ir::Condition>& condition, const std::optional<ir::DirectiveList>& directives,
-                       std::size_t number) {
-  std::string rows = row(fmt::format("<b>{}</b> ", number) +
-                         (condition ? dot_html_escape(shorttext::condition(*condition)) : std::string("always")));
-  if (directives) {
-    for (const ir::Directive& d : directives->items) rows += row(dot_html_escape(shorttext::directive(d)));
+  if (!step.transitions.empty()) {
+    rows += "<tr><td height=\"4\"></td></tr><hr/><tr><td height=\"4\"></td></tr>";
+    for (std::size_t t = 0; t < step.transitions.size(); ++t) rows += transition_text(step.transitions[t], t, true);
   }
   return table(rows);
 }
@@ -76,21 +121,27 @@ class Writer {
   Writer(const DotOptions& options) : options_(options) {}
 
   std::string run(const ir::Playbook& playbook) {
+    single_ = playbook.setplays.size() == 1;
     out_ += fmt::format("digraph \"{}\" {{\n", quote_escape(options_.graph_name));
-    out_ += "  graph [rankdir=TB, fontname=\"Helvetica\", nodesep=0.4, ranksep=0.5];\n";
+    // forcelabels: every xlabel is drawn, even where it overlaps.
+    out_ += fmt::format("  graph [rankdir=TB, fontname=\"Helvetica\", nodesep=0.4, ranksep=0.5, forcelabels=true{}];\n",
+                        single_ ? ", labelloc=t" : ", pack=true, packmode=\"clust\"");
     out_ += "  node [shape=box, style=\"rounded,filled\", fillcolor=\"#f7f7ff\", fontname=\"Helvetica\", fontsize=10];\n";
-    out_ += "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+    out_ += "  edge [fontname=\"Helvetica\", fontsize=9, labelfontsize=9];\n";
     for (std::size_t i = 0; i < playbook.setplays.size(); ++i) setplay(playbook.setplays[i], i);
     out_ += "}\n";
     return std::move(out_);
   }
 
  private:
-  static std::string quote_escape(std::string_view text) {
+  // Text for a quoted DOT string; a newline becomes a space, or a line break
+  // (`\n`) where dot honours one (tooltips).
+  static std::string quote_escape(std::string_view text, bool keep_lines = false) {
     std::string out;
     for (char c : text) {
       if (c == '"' || c == '\\') out += '\\';
-      out += c == '\n' ? ' ' : c;
+      if (c == '\n') out += keep_lines ? "\\n" : " ";
+      else if (c != '\r') out += c;
     }
     return out;
   }
@@ -105,28 +156,34 @@ class Writer {
   void setplay(const ir::Setplay& sp, std::size_t index) {
     const Names n{index};
     std::string title = "<b>" + dot_html_escape(sp.name) + "</b>";
-    if (sp.id) title += fmt::format(" (id {})", sp.id->value);
+    if (sp.id) title += fmt::format("{}(id {})", kSpace, sp.id->value);
     if (sp.invertible && *sp.invertible) title += ", invertible";
     std::string rows = row(title, "center");
     if (sp.comment) rows += row(dot_html_escape(sp.comment->text), "center");
-    out_ += fmt::format("  subgraph cluster_sp{} {{\n    label={};\n    style=\"rounded\"; color=\"#888888\";\n", index,
-                        table(rows));
-    out_ += fmt::format("    {} [shape=point, width=0.12, label=\"\"];\n", n.start());
+    // One setplay is the whole graph (its title the graph's label): a cluster
+    // would only slow the layout down.
+    const std::string indent = single_ ? "  " : "    ";
+    if (single_) {
+      out_ += fmt::format("  label={};\n", table(rows));
+    } else {
+      out_ += fmt::format("  subgraph cluster_sp{} {{\n    label={};\n    style=\"rounded\"; color=\"#888888\";\n", index,
+                          table(rows));
+    }
+    out_ += fmt::format("{}{} [shape=point, width=0.12, label=\"\"];\n", indent, n.start());
 
-    bool uses_finish = false, uses_abort = sp.abort_condition.has_value();
-    std::vector<std::int64_t> missing;
     std::string edges;
     // Step id -> index of the first step with it, built once: searching the
     // steps for every transition made 100,000 steps take minutes.
     std::unordered_map<std::int64_t, std::size_t> index_of;
     index_of.reserve(sp.steps.size());
     for (std::size_t j = 0; j < sp.steps.size(); ++j) index_of.try_emplace(sp.steps[j].id.value, j);
-    auto target_of = [&](std::int64_t id) -> std::string {
-      if (auto it = index_of.find(id); it != index_of.end()) return n.step(it->second);
-      if (std::find(missing.begin(), missing.end(), id) == missing.end()) missing.push_back(id);
-      return n.missing(id);
-    };
-    if (!sp.steps.empty()) edges += fmt::format("    {} -> {} [label=\"start\"];\n", n.start(), target_of(0));
+    if (auto first = index_of.find(0); first != index_of.end()) {
+      edges += fmt::format("{}{} -> {} [xlabel=\"start\"];\n", indent, n.start(), n.step(first->second));
+    } else if (!sp.steps.empty()) {
+      out_ += fmt::format("{}{}_missing [shape=box, style=\"dashed\", color={}, label=\"missing step 0\"];\n", indent,
+                          n.start(), kStuck);
+      edges += fmt::format("{}{} -> {}_missing [xlabel=\"start\"];\n", indent, n.start(), n.start());
+    }
 
     for (std::size_t j = 0; j < sp.steps.size(); ++j) {
       const ir::Step& step = sp.steps[j];
@@ -137,54 +194,52 @@ class Writer {
       } else if (!f.can_finish) {
         attrs = fmt::format(", color={}, penwidth=2, fillcolor=\"#fff0f0\"", kStuck);
       }
-      out_ += fmt::format("    {} [label={}{}];\n", n.step(j), step_label(step, f), attrs);
+      out_ += fmt::format("{}{} [label={}{}];\n", indent, n.step(j), step_label(step, f), attrs);
 
-      std::string style = f.reachable ? "" : fmt::format(", color={0}, fontcolor={0}", kGrey);
+      const std::string style = f.reachable ? "" : fmt::format(", color={0}, fontcolor={0}", kGrey);
       for (std::size_t t = 0; t < step.transitions.size(); ++t) {
+        const auto edge = [&](const std::string& to) {
+          edges += fmt::format("{}{} -> {} [taillabel=\"{}\", tooltip=\"{}\"{}];\n", indent, n.step(j), to, t,
+                               quote_escape(fmt::format("step {}, {}", step.id.value, transition_text(step.transitions[t], t, false)), true),
+                               style);
+        };
+        const std::string stub = n.stub(j, t);
         ir::visit(Overload{[&](const ir::NextStep& x) {
-                              edges += fmt::format("    {} -> {} [label={}{}];\n", n.step(j), target_of(x.step.value),
-                                                   edge_label(x.condition, x.directives, t), style);
+                              if (auto it = index_of.find(x.step.value); it != index_of.end()) {
+                                return edge(n.step(it->second));
+                              }
+                              out_ += fmt::format("{}{} [shape=box, style=\"dashed\", color={}, label=\"missing step {}\"];\n",
+                                                  indent, stub, kStuck, x.step.value);
+                              edge(stub);
                             },
-                            [&](const ir::Finish& x) {
-                              uses_finish = true;
-                              edges += fmt::format("    {} -> {} [label={}{}];\n", n.step(j), n.finish(),
-                                                   edge_label(x.condition, x.directives, t), style);
+                            [&](const ir::Finish&) {
+                              out_ += fmt::format("{}{} [shape=doublecircle, style=filled, fillcolor=\"#c8f0c8\", "
+                                                  "fontsize=9, margin=0, label=\"finish\"];\n",
+                                                  indent, stub);
+                              edge(stub);
                             },
-                            [&](const ir::Abort& x) {
-                              uses_abort = true;
-                              edges += fmt::format("    {} -> {} [label={}{}];\n", n.step(j), n.abort(),
-                                                   edge_label(x.condition, x.directives, t), style);
+                            [&](const ir::Abort&) {
+                              out_ += fmt::format("{}{} [shape=octagon, style=filled, fillcolor=\"#f6c8c8\", "
+                                                  "fontsize=9, margin=0, label=\"abort\"];\n",
+                                                  indent, stub);
+                              edge(stub);
                             }},
                    step.transitions[t].value);
       }
-      if (step.abort_time && step.abort_time->value != 0) {
-        uses_abort = true;
-        edges += fmt::format("    {} -> {} [style=dashed, label=\"after {}\"{}];\n", n.step(j), n.abort(),
-                             ir::format_number(step.abort_time->value), style);
-      }
-    }
-    for (std::int64_t id : missing) {
-      out_ += fmt::format("    {} [shape=box, style=\"dashed\", color={}, label=\"missing step {}\"];\n", n.missing(id),
-                          kStuck, id);
-    }
-    if (uses_finish) {
-      out_ += fmt::format("    {} [shape=doublecircle, style=filled, fillcolor=\"#c8f0c8\", label=\"finish\"];\n",
-                          n.finish());
-    }
-    if (uses_abort) {
-      out_ += fmt::format("    {} [shape=octagon, style=filled, fillcolor=\"#f6c8c8\", label=\"abort\"];\n", n.abort());
     }
     if (sp.abort_condition) {
-      // abortCond holds in every step: drawn once, from a stand-in for "any step".
-      out_ += fmt::format("    {} [shape=plaintext, style=\"\", label=\"any step\"];\n", n.any());
-      edges += fmt::format("    {} -> {} [style=dashed, label={}];\n", n.any(), n.abort(),
-                           table(row("<i>abortCond</i> " + dot_html_escape(shorttext::condition(*sp.abort_condition)))));
+      // abortCond holds in every step: a note of its own, not an edge from each.
+      out_ += fmt::format("{}{} [style=\"rounded,filled,dashed\", fillcolor=\"#f6c8c8\", label={}];\n", indent,
+                          n.abort_condition(),
+                          table(row(italic_then("abortCond", dot_html_escape(shorttext::condition(*sp.abort_condition)))) +
+                                row("abort from any step")));
     }
     out_ += edges;
-    out_ += "  }\n";
+    if (!single_) out_ += "  }\n";
   }
 
   const DotOptions& options_;
+  bool single_ = false;
   std::string out_;
 };
 
