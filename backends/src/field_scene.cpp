@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "overload.hpp"
 #include "setplay/geometry/regions.hpp"
@@ -174,7 +176,7 @@ class SceneBuilder {
   }
 
   void note(std::string text) {
-    if (std::find(scene_.notes.begin(), scene_.notes.end(), text) == scene_.notes.end()) scene_.notes.push_back(std::move(text));
+    if (noted_.insert(text).second) scene_.notes.push_back(std::move(text));
   }
 
   void place_participants(const ir::Step& step) {
@@ -202,19 +204,18 @@ class SceneBuilder {
       current_.players[name] = Resolved{geometry::centre(shape->shape), shape->estimated};
     }
     const std::string lead = shorttext::player(step.lead_player);
+    std::unordered_set<std::string> drawn;  // a set, not a scan: many participants stay linear
     for (const std::string& name : here) {
       auto it = current_.players.find(name);
       if (it == current_.players.end()) continue;
-      if (std::any_of(scene_.players.begin(), scene_.players.end(), [&](const PlacedPlayer& q) { return q.name == name; })) continue;
+      if (!drawn.insert(name).second) continue;
       scene_.players.push_back({name, it->second.at, it->second.estimated, name == lead});
     }
     if (std::find(here.begin(), here.end(), lead) == here.end()) note("lead " + lead + " is not a participant");
   }
 
   void add_region(const geometry::Shape& shape, std::string label, RegionUse use, bool estimated) {
-    for (const DrawnRegion& r : scene_.regions) {
-      if (r.label == label) return;
-    }
+    if (!region_labels_.insert(label).second) return;
     scene_.regions.push_back({shape, std::move(label), use, estimated});
   }
 
@@ -299,6 +300,8 @@ class SceneBuilder {
   const geometry::LeagueProfile& league_;
   Env current_;
   Scene scene_;
+  // What the scene already has, so that many participants stay linear.
+  std::unordered_set<std::string> noted_, region_labels_;
 };
 
 // Where the transition `t` out of a step leaves the ball: at the receiver of
@@ -334,10 +337,13 @@ std::optional<Vec2> ball_after(const ir::Transition& t, const Env& at, const geo
 
 std::vector<Scene> build_scenes(const ir::Setplay& sp, const geometry::LeagueProfile& league) {
   const std::size_t n = sp.steps.size();
+  // Step id -> index of the first step with it, built once: a scan per
+  // nextStep made render quadratic in the steps.
+  std::unordered_map<std::int64_t, std::size_t> index_by_id;
+  index_by_id.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) index_by_id.try_emplace(sp.steps[i].id.value, i);
   auto index_of = [&](std::int64_t id) -> std::optional<std::size_t> {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (sp.steps[i].id.value == id) return i;
-    }
+    if (auto it = index_by_id.find(id); it != index_by_id.end()) return it->second;
     return std::nullopt;
   };
   std::vector<std::optional<Scene>> scenes(n);
