@@ -1,13 +1,27 @@
 #include "drawing.hpp"
 
+#include <cmath>
 #include <iostream>
 
 #include "atomic_write.hpp"
+#include "graphviz.hpp"
 #include "inputs.hpp"
 #include "setplay/semantic/check.hpp"
 #include "setplay/semantic/step_graph.hpp"
 
 namespace setplay::cli {
+
+void add_dot_timeout_option(po::options_description& options, double& seconds) {
+  seconds = kDefaultDotTimeout;
+  options.add_options()("dot-timeout", po::value(&seconds)->value_name("SECONDS"),
+                        "stop `dot` after SECONDS and write nothing (default 60; 0: no limit)");
+}
+
+int check_dot_timeout(std::string_view verb, double seconds) {
+  if (std::isfinite(seconds) && seconds >= 0) return -1;
+  std::cerr << "setplaytool " << verb << ": error: --dot-timeout must be a number of seconds, 0 or more\n";
+  return kUsageOrIo;
+}
 
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
                      DrawingInput& input) {

@@ -23,7 +23,13 @@ inline constexpr std::string_view kDrawingExitCodes =
     "  0  success\n"
     "  1  errors in the input, or no setplay named as --setplay says\n"
     "  2  usage error, or a file that cannot be read or written\n"
-    "  3  internal error, or `dot` failed\n";
+    "  3  internal error, or `dot` failed or took longer than --dot-timeout\n";
+
+// --dot-timeout SECONDS (graph --render, render's HTML page): how long `dot`
+// may run. check_dot_timeout refuses a negative or non-finite value (exit 2)
+// and returns -1 otherwise.
+void add_dot_timeout_option(po::options_description& options, double& seconds);
+int check_dot_timeout(std::string_view verb, double seconds);
 
 // Returns an exit code to stop with, or -1 with `input` filled.
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,

@@ -18,6 +18,8 @@ int run_graph(int argc, char** argv) {
       ("output,o", po::value(&output)->value_name("FILE"), "write to FILE, atomically (default `-`: standard output)")
       ("render", po::value(&render)->value_name("svg|png"),
        "run Graphviz `dot` on the graph (png: never to a terminal)");
+  double dot_timeout = 0;
+  add_dot_timeout_option(options, dot_timeout);
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("graph", "graph [-o FILE] [options] PATH...", argc, argv, options, positional,
                                     kDrawingExitCodes);
@@ -28,6 +30,7 @@ int run_graph(int argc, char** argv) {
     std::cerr << "setplaytool graph: error: --render must be svg or png\n";
     return kUsageOrIo;
   }
+  if (int code = check_dot_timeout("graph", dot_timeout); code >= 0) return code;
   if (render == "png") {
     if (int code = check_binary_stdout("graph", output); code >= 0) return code;
   }
@@ -46,7 +49,7 @@ int run_graph(int argc, char** argv) {
   if (int code = load_for_drawing("graph", common, setplay_name, input); code >= 0) return code;
   std::string text = write_dot(input.playbook, dot_options_for(input.playbook));
   if (dot) {
-    DotRun run = run_dot(*dot, text, render);
+    DotRun run = run_dot(*dot, text, render, dot_timeout);
     if (!run.output) {
       std::cerr << "setplaytool graph: error: " << run.error << '\n';
       return kInternal;

@@ -8,16 +8,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "interrupt_cleanup.hpp"
+#include "setplay/ir/number_format.hpp"
 
 extern char** environ;
 
@@ -64,6 +70,36 @@ std::optional<std::string> slurp(const std::string& path) {
   return s.str();
 }
 
+enum class Wait { exited, timed_out, lost };
+
+// Waits for `pid` to end, at most `timeout` seconds (0: no limit); a child
+// still running then is killed and reaped.
+Wait wait_for(pid_t pid, int& status, double timeout) {
+  if (!(timeout > 0)) {
+    pid_t waited = 0;
+    while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+    }
+    return waited < 0 ? Wait::lost : Wait::exited;
+  }
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
+  // Short naps first, so that a quick `dot` costs no waiting.
+  auto nap = std::chrono::milliseconds(1);
+  for (;;) {
+    const pid_t waited = waitpid(pid, &status, WNOHANG);
+    if (waited == pid) return Wait::exited;
+    if (waited < 0 && errno != EINTR) return Wait::lost;
+    const auto now = Clock::now();
+    if (now >= deadline) break;
+    std::this_thread::sleep_for(std::min<Clock::duration>(nap, deadline - now));
+    nap = std::min(2 * nap, std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGKILL);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return Wait::timed_out;
+}
+
 }  // namespace
 
 std::optional<std::string> find_dot() {
@@ -82,7 +118,8 @@ std::optional<std::string> find_dot() {
   }
 }
 
-DotRun run_dot(const std::string& dot_path, std::string_view dot_text, std::string_view format) {
+DotRun run_dot(const std::string& dot_path, std::string_view dot_text, std::string_view format,
+               double timeout_seconds) {
   TempFile in, out, err;
   if (!in.ok() || !out.ok() || !err.ok()) return {std::nullopt, "cannot create a temporary file for `dot`"};
   {
@@ -123,13 +160,16 @@ DotRun run_dot(const std::string& dot_path, std::string_view dot_text, std::stri
   pthread_sigmask(SIG_SETMASK, &before, nullptr);
   if (rc != 0) return {std::nullopt, "cannot run `" + dot_path + "`"};
   int status = 0;
-  {
-    pid_t waited = 0;
-    while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
-    }
-    if (waited < 0) return {std::nullopt, "lost track of `dot`"};
-    child.reset();
+  switch (wait_for(pid, status, timeout_seconds)) {
+    case Wait::exited: break;
+    case Wait::lost: return {std::nullopt, "lost track of `dot`"};
+    case Wait::timed_out:
+      return {std::nullopt, fmt::format("`dot` did not finish within {} s (--dot-timeout) and was stopped, so "
+                                        "nothing was written; give a longer limit (0: none), or draw fewer setplays "
+                                        "(--setplay NAME)",
+                                        ir::format_number(timeout_seconds))};
   }
+  child.reset();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string message = slurp(err.path()).value_or("");
     while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();

@@ -32,12 +32,15 @@ int run_render(int argc, char** argv) {
        "write FILE.svg or FILE.html, atomically (default `-`: standard output)")
       ("format", po::value(&format)->value_name("svg|html"),
        "what to write (default: from the name of -o; svg on standard output)");
+  double dot_timeout = 0;
+  add_dot_timeout_option(options, dot_timeout);  // for the HTML page's state diagram
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("render", "render [-o FILE.svg|FILE.html] [options] PATH...", argc, argv, options,
                                     positional, kDrawingExitCodes);
       code >= 0) {
     return code;
   }
+  if (int code = check_dot_timeout("render", dot_timeout); code >= 0) return code;
   auto league = geometry::parse_league(league_name);
   if (!league) {
     std::cerr << "setplaytool render: error: unknown league `" << league_name << "`: use 2d, 3d, msl, ssl or spl\n";
@@ -62,7 +65,7 @@ int run_render(int argc, char** argv) {
 
   std::string diagram;
   if (auto dot = find_dot()) {
-    DotRun run = run_dot(*dot, write_dot(input.playbook, dot_options_for(input.playbook)), "svg");
+    DotRun run = run_dot(*dot, write_dot(input.playbook, dot_options_for(input.playbook)), "svg", dot_timeout);
     if (!run.output) {
       std::cerr << "setplaytool render: error: " << run.error << '\n';
       return kInternal;

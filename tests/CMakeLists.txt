@@ -93,6 +93,8 @@ list(APPEND hostile_cases interrupted_write hard_links modes_and_attributes long
      fmt_check_cost)
 # The same input twice and output over input (issue 20, items 15 and 16).
 list(APPEND hostile_cases same_input_twice output_is_input)
+# render stays linear, dot is bounded (issue 19, part 4).
+list(APPEND hostile_cases render_many_steps render_many_participants dot_timeout)
 set(hostile_flags --build-type "${CMAKE_BUILD_TYPE}" --shim $<TARGET_FILE:setplay_fault_shim>)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
   list(APPEND hostile_flags --sanitized)

@@ -333,6 +333,49 @@ def many_roles(tmp):
     check_linear("roles", times, small, big)
 
 
+def many_participants_text(n):
+    """One step with n placed participants (and n declared roles)."""
+    roles = " ".join(f"(playerRole :roleName r{i})" for i in range(n))
+    placed = " ".join(f"(at r{i} (pt :x {i % 100 - 50} :y {i % 60 - 30}))" for i in range(n))
+    return (f"(setplay :name many :players (list {roles})\n"
+            f"  :steps (seq (step :id 0 :leadPlayer r0 :participants (list {placed}) :transitions (list (finish)))))\n")
+
+
+@case
+def render_many_steps(tmp):
+    # render found every nextStep's target by scanning the steps (issue 19:
+    # 12,500 steps 0.85 s, 100,000 steps 16.75 s); the steps are indexed
+    # once now. At these sizes the drawing itself dominates, so this guards
+    # against worse than that scan; render_many_participants catches a scan.
+    times = {}
+    small, big = (1_000, 10_000) if SANITIZED else (2_000, 20_000)
+    for steps in (small, big):
+        write(f"{tmp}/s{steps}.setplay", chain(steps))
+        r = run(["render", "-o", f"s{steps}.svg", f"s{steps}.setplay"], tmp, label=f"render: one setplay, {steps} steps")
+        expect(r, 0)
+        times[steps] = r.seconds
+        check(read(f"{tmp}/s{steps}.svg").count(b"<svg id=") == steps, "a panel per step")
+        os.unlink(f"{tmp}/s{steps}.svg")
+    check_linear("steps", times, small, big)
+
+
+@case
+def render_many_participants(tmp):
+    # Each participant was checked against every one drawn before it (issue
+    # 19: 10,000 took 0.28 s, 80,000 9.44 s). Sets now. In a Debug build the
+    # scan made 50,000 take 35x the time of 5,000 (at 15,000 under ASan the
+    # drawing dominates and the ratio says less).
+    times = {}
+    small, big = (1_500, 15_000) if SANITIZED else (5_000, 50_000)
+    for n in (small, big):
+        write(f"{tmp}/p{n}.setplay", many_participants_text(n))
+        r = run(["render", "-o", f"p{n}.svg", f"p{n}.setplay"], tmp, label=f"render: one step, {n} participants")
+        expect(r, 0, max_stderr=1 << 30)
+        times[n] = r.seconds
+        check(read(f"{tmp}/p{n}.svg").count(b'class="player"') == n, "a marker per participant")
+    check_linear("participants", times, small, big)
+
+
 @case
 def nul_and_invalid_utf8(tmp):
     text = setplay()
@@ -1058,6 +1101,46 @@ def dot_child_and_temp_files(tmp):
     check(gone, "dot still runs after the tool was terminated")
     check(os.listdir(f"{tmp}/t") == [], f"temporary files left: {os.listdir(f'{tmp}/t')}")
     check(not os.path.exists(f"{tmp}/out.svg"), "out.svg written")
+
+
+@case
+def dot_timeout(tmp):
+    # A `dot` that never ends (a stand-in that sleeps): --dot-timeout stops
+    # it, says so, exits 3 and writes nothing, for graph --render and for
+    # render's HTML page; the stand-in is gone and no temporary file is left.
+    os.mkdir(f"{tmp}/bin")
+    os.mkdir(f"{tmp}/t")
+    write(f"{tmp}/bin/dot", f"#!/bin/sh\necho $$ >> {tmp}/dot.pids\nexec sleep 60\n")
+    os.chmod(f"{tmp}/bin/dot", 0o755)
+    write(f"{tmp}/ok.setplay", setplay())
+    env = dict(os.environ, PATH=f"{tmp}/bin:" + os.environ.get("PATH", ""), TMPDIR=f"{tmp}/t")
+    for args, out in ((["graph", "--render", "svg", "--dot-timeout", "0.5", "-o", "out.svg"], "out.svg"),
+                      (["render", "--dot-timeout", "0.5", "-o", "page.html"], "page.html")):
+        start = time.monotonic()
+        p = subprocess.run([TOOL, *args, "ok.setplay"], cwd=tmp, env=env, capture_output=True, timeout=TIMEOUT,
+                           preexec_fn=_limits)
+        seconds = time.monotonic() - start
+        stderr = p.stderr.decode()
+        print(f"  {' '.join(args[:1])} with a dot that sleeps: exit {p.returncode}, {seconds:.2f} s")
+        check(p.returncode == 3, f"{args[0]}: exit {p.returncode}, expected 3:\n{stderr}")
+        check("did not finish within 0.5 s" in stderr and "--dot-timeout" in stderr, stderr)
+        check(seconds < 30, f"{args[0]} waited {seconds:.1f} s for a 0.5 s limit")
+        check(not os.path.exists(f"{tmp}/{out}"), f"{out} written")
+    check(os.listdir(f"{tmp}/t") == [], f"temporary files left: {os.listdir(f'{tmp}/t')}")
+    for pid in read(f"{tmp}/dot.pids").split():
+        try:
+            os.kill(int(pid), 0)
+            alive = not open(f"/proc/{int(pid)}/stat").read().split(") ")[1].startswith("Z")
+        except (ProcessLookupError, OSError):
+            alive = False
+        if alive:
+            os.kill(int(pid), signal.SIGKILL)
+        check(not alive, f"the stand-in dot {pid} still runs")
+    # A limit that is not a number of seconds is a usage error, before any work.
+    for bad in ("-1", "nan", "inf", "ten"):
+        r = run(["graph", "--render", "svg", "--dot-timeout", bad, "ok.setplay"], tmp)
+        expect(r, 2)
+        check("--dot-timeout" in r.stderr, r.stderr)
 
 
 @case
