@@ -14,6 +14,15 @@ setplay_warnings(setplay-gen)
 add_executable(setplay-measure measure.cpp)
 setplay_warnings(setplay-measure)
 
+# The state-diagram shapes that made `dot` slow (issue 19), for bench_dot.py;
+# the playbook shape comes from the IR generator of tests/support.
+if(NOT TARGET setplay_irgen)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/support)
+endif()
+add_executable(setplay-graph-shapes graph_shapes.cpp)
+target_link_libraries(setplay-graph-shapes PRIVATE setplay_irgen setplay::backends fmt::fmt)
+setplay_warnings(setplay-graph-shapes)
+
 find_package(tinyxml2 QUIET)
 find_package(benchmark QUIET)
 
