@@ -9,13 +9,14 @@ input is made by setplay-graph-shapes (default: next to TOOL, in
 BUILD/bench/), then `TOOL graph --render svg -o FILE INPUT` is timed as a
 fresh process, once per tool: wall time, and CPU time of the tool and its
 `dot` (user + system). A run still going after --limit seconds (default 120)
-is stopped with its process group and reported as "> LIMIT". `dot` alone on a
-plain chain of as many nodes is the floor. The median of --runs runs (default
-3; one when a run reaches the limit) is printed as a Markdown table on
-stdout, with the goals of issue 19 (100 steps in 0.2 s, 1,000 in 2 s, wall
-time); progress goes to stderr. docs/performance.md, "State diagrams",
-explains the numbers. Goals are reported, never enforced: the exit status is
-1 only when a command failed.
+is stopped with its process group and reported as "> LIMIT" (its CPU time as
+"stopped"). `dot` alone on a plain chain of as many nodes is the floor. The
+median of --runs runs (default 3; one when a run reaches the limit) is
+printed as a Markdown table on stdout, with the goals of issue 19 (100 steps
+in 0.2 s, 1,000 in 2 s), met or not in wall and in CPU time; progress goes to
+stderr. docs/performance.md, "State diagrams", explains the numbers. Goals
+are reported, never enforced: the exit status is 1 only when a command
+failed.
 """
 
 import argparse
@@ -67,11 +68,11 @@ class Row:
         self.over = False
         self.failed = False
 
-    def cell(self, limit, value):
+    def cell(self, limit, value, cpu=False):
         if self.failed:
             return "FAILED"
         if self.over:
-            return f"> {limit:g} s"
+            return "stopped" if cpu else f"> {limit:g} s"
         return f"{value:.2f} s"
 
 
@@ -149,9 +150,11 @@ def main():
     for (shape, size), (steps, rows, floor) in results.items():
         goal = GOALS.get(size)
         a = rows["after"]
-        verdict = "" if goal is None else (
-            f"≤ {goal:g} s: " + ("met" if a.wall is not None and a.wall <= goal else "missed"))
-        cells = "".join(f" {r.cell(o.limit, r.wall)} | {r.cell(o.limit, r.cpu)} |" for r in (rows[n] for n, _ in tools))
+        # On a loaded machine the wall time is the CPU time stretched: both are told.
+        verdict = "" if goal is None or a.wall is None else (
+            f"≤ {goal:g} s: wall {'met' if a.wall <= goal else 'missed'}, CPU {'met' if a.cpu <= goal else 'missed'}")
+        cells = "".join(f" {r.cell(o.limit, r.wall)} | {r.cell(o.limit, r.cpu, cpu=True)} |"
+                        for r in (rows[n] for n, _ in tools))
         label = f"{size:,}" if steps == size else f"{size:,} ({steps:,})"
         print(f"| {shape} | {label} |{cells} {floor.cell(o.limit, floor.wall)} | {verdict} |")
     return 1 if failed else 0
