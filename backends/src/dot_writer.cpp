@@ -6,10 +6,11 @@
 // "State diagrams"): no node receives edges from many steps (a shared finish or
 // abort sink made dot's layout explode), so every finish, abort and missing
 // target is a small stub of its own, an abortTime is a line in its step, and
-// abortCond a note; transition labels are `xlabel`s, placed after the layout,
-// since real edge labels double the ranks and put a wide virtual node on every
-// long edge. One setplay is laid out without a cluster; several are clusters
-// that dot lays out one by one and packs (`pack`).
+// abortCond a note. The transitions are told in their step: an edge carries
+// only its number (a tail label, placed after the layout) and a tooltip, since
+// real edge labels double the ranks and put a wide virtual node on every long
+// edge. One setplay is laid out without a cluster; several are clusters that
+// dot lays out one by one and packs (`pack`).
 #include "setplay/backends/dot_writer.hpp"
 
 #include <unordered_map>
@@ -123,7 +124,7 @@ class Writer {
   std::string run(const ir::Playbook& playbook) {
     single_ = playbook.setplays.size() == 1;
     out_ += fmt::format("digraph \"{}\" {{\n", quote_escape(options_.graph_name));
-    // forcelabels: every xlabel is drawn, even where it overlaps.
+    // forcelabels: the `start` xlabel is drawn even where it overlaps.
     out_ += fmt::format("  graph [rankdir=TB, fontname=\"Helvetica\", nodesep=0.4, ranksep=0.5, forcelabels=true{}];\n",
                         single_ ? ", labelloc=t" : ", pack=true, packmode=\"clust\"");
     out_ += "  node [shape=box, style=\"rounded,filled\", fillcolor=\"#f7f7ff\", fontname=\"Helvetica\", fontsize=10];\n";
@@ -199,9 +200,9 @@ class Writer {
       const std::string style = f.reachable ? "" : fmt::format(", color={0}, fontcolor={0}", kGrey);
       for (std::size_t t = 0; t < step.transitions.size(); ++t) {
         const auto edge = [&](const std::string& to) {
+          const std::string tooltip = fmt::format("step {}, {}", step.id.value, transition_text(step.transitions[t], t, false));
           edges += fmt::format("{}{} -> {} [taillabel=\"{}\", tooltip=\"{}\"{}];\n", indent, n.step(j), to, t,
-                               quote_escape(fmt::format("step {}, {}", step.id.value, transition_text(step.transitions[t], t, false)), true),
-                               style);
+                               quote_escape(tooltip, true), style);
         };
         const std::string stub = n.stub(j, t);
         ir::visit(Overload{[&](const ir::NextStep& x) {
