@@ -8,6 +8,7 @@
 #include "drawing.hpp"
 #include "setplay/runtime/engine.hpp"
 #include "setplay/simulate/episode.hpp"
+#include "simulate_page.hpp"
 #include "simulate_replay.hpp"
 #include "simulate_report.hpp"
 #include "verbs.hpp"
@@ -53,7 +54,7 @@ int run_simulate(int argc, char** argv) {
       ("trace", po::value(&trace)->value_name("text|json"), "text (default) or json (docs/runtime.md §13)")
       ("output,o", po::value(&output)->value_name("OUT.html"), "also write the run's animated replay (HTML, "
                                                                "self-contained), atomically; the trace still goes to "
-                                                               "standard output");
+                                                               "standard output")
       ("replay", po::value(&replay)->value_name("TRAIL"), "replay a `verify --trail-dir` counterexample in the engine; exit 0 when it fails the same way");
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("simulate", kSynopsis, argc, argv, options, positional); code >= 0) return code;
