@@ -30,6 +30,11 @@ for dir in "$@"; do
 done
 n=$(wc -l <"$list")
 
+# A sanitized tool's leak check at exit costs most of each conversion's time
+# here; leaks are the unit tests' and the replays' business, not the fixture's.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+export ASAN_OPTIONS
+
 # Inputs with errors are still good s-expression seeds; XML and binary seeds
 # exist only for those the tool converts.
 # shellcheck disable=SC2016
