@@ -27,9 +27,10 @@ add_executable(setplay_walk_playbook ${PROJECT_SOURCE_DIR}/examples/embedded/wal
 target_link_libraries(setplay_walk_playbook PRIVATE setplay::embedded)
 target_compile_options(setplay_walk_playbook PRIVATE -Os -fno-exceptions -fno-rtti)
 setplay_warnings(setplay_walk_playbook)
+# Code, data and worst-case stack of the reader for x86-64 and a Cortex-M4.
 add_test(NAME roundtrip/embedded_code_size
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/roundtrip/embedded_code_size.py
-                 ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/examples/embedded/walk_playbook.cpp)
+                 ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/embedded_firmware.cpp)
 add_test(NAME roundtrip/embedded_walk
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:setplaytool> -DWALK=$<TARGET_FILE:setplay_walk_playbook>
                  -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/fig10-simpleCorner.setplay -DOUT=${CMAKE_CURRENT_BINARY_DIR}/walk.spb

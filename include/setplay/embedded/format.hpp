@@ -1,31 +1,31 @@
 // The constants of the binary playbook format (docs/binary-format.md), in one
 // place for the encoder, the full decoder and the embedded reader. C++17,
-// no includes beyond <cstdint>, so that robot firmware can use it as is.
+// no includes beyond <stdint.h>, so that robot firmware (freestanding) can use it as is.
 #pragma once
 
-#include <cstdint>
+#include <stdint.h>
 
 namespace setplay::spb {
 
 // File header: magic, major, minor, flags (varint), payload length (varint).
-inline constexpr std::uint8_t kMagic[4] = {0x89, 'S', 'P', 'B'};
-inline constexpr std::uint8_t kMajor = 1;
-inline constexpr std::uint8_t kMinor = 0;
-inline constexpr std::uint64_t kFlagStripped = 1;  // comments, free text and setplay names dropped
-inline constexpr std::uint64_t kKnownFlags = kFlagStripped;
+inline constexpr uint8_t kMagic[4] = {0x89, 'S', 'P', 'B'};
+inline constexpr uint8_t kMajor = 1;
+inline constexpr uint8_t kMinor = 0;
+inline constexpr uint64_t kFlagStripped = 1;  // comments, free text and setplay names dropped
+inline constexpr uint64_t kKnownFlags = kFlagStripped;
 
 // Limits every reader enforces (and the encoder refuses to exceed).
 inline constexpr unsigned kMaxDepth = 64;                   // nested conditions/actions/points/regions
-inline constexpr std::uint32_t kMaxFileSize = 0x7FFFFFFFu;  // offsets are 32-bit
+inline constexpr uint32_t kMaxFileSize = 0x7FFFFFFFu;  // offsets are 32-bit
 
 // Sections, in this order; a reader skips ids it does not know.
-inline constexpr std::uint8_t kSectionStrings = 1;
-inline constexpr std::uint8_t kSectionSetplays = 2;
-inline constexpr std::uint8_t kSectionTrailingComments = 3;  // optional
+inline constexpr uint8_t kSectionStrings = 1;
+inline constexpr uint8_t kSectionSetplays = 2;
+inline constexpr uint8_t kSectionTrailingComments = 3;  // optional
 
 // In every position that holds a commentable node, this byte may come first:
 // a comment list, then the node itself.
-inline constexpr std::uint8_t kCommented = 0;
+inline constexpr uint8_t kCommented = 0;
 
 // Numbers start with one byte B:
 //   B <  0xE8: the value (B - 112) / 2, i.e. -56 .. 59.5 in halves (one byte);
@@ -36,23 +36,23 @@ inline constexpr std::uint8_t kCommented = 0;
 //         which no Setplay value is: never written, refused by both readers;
 //   0xF4: a bare parameter name, STR;  0xF5..0xF8: an inline parameter
 //   `(integer|decimal|ptVar|regVar :name N)`, STR.  0xF9..0xFF: invalid.
-inline constexpr std::uint8_t kNumSmallLimit = 0xE8;
+inline constexpr uint8_t kNumSmallLimit = 0xE8;
 inline constexpr int kNumSmallBias = 112;
-inline constexpr std::uint8_t kNumBig = 0xE8;  // 8 codes
+inline constexpr uint8_t kNumBig = 0xE8;  // 8 codes
 inline constexpr int kNumBigBase = 60;
-inline constexpr std::uint8_t kNumInteger = 0xF0;
-inline constexpr std::uint8_t kNumTenths = 0xF1;
-inline constexpr std::uint8_t kNumDecimal = 0xF2;
-inline constexpr std::uint8_t kNumIeee = 0xF3;
-inline constexpr std::uint8_t kNumParam = 0xF4;
-inline constexpr std::uint8_t kNumParamTyped = 0xF5;  // + ParamType (0..3)
-inline constexpr std::uint8_t kNumInvalid = 0xF9;
+inline constexpr uint8_t kNumInteger = 0xF0;
+inline constexpr uint8_t kNumTenths = 0xF1;
+inline constexpr uint8_t kNumDecimal = 0xF2;
+inline constexpr uint8_t kNumIeee = 0xF3;
+inline constexpr uint8_t kNumParam = 0xF4;
+inline constexpr uint8_t kNumParamTyped = 0xF5;  // + ParamType (0..3)
+inline constexpr uint8_t kNumInvalid = 0xF9;
 
 // A player list is one varint V: V odd = one player, PLAYER = V >> 1;
 // V even = V >> 1 players follow.
 
 // Points (tags 1-10) and regions (all of these; a point is a region).
-enum PointTag : std::uint8_t {
+enum PointTag : uint8_t {
   kPtFixed = 1,     // DEC x, DEC y
   kPtBall = 2,      //
   kPtPlayer = 3,    // PLAYER
@@ -70,7 +70,7 @@ enum PointTag : std::uint8_t {
 };
 
 // Conditions.
-enum CondTag : std::uint8_t {
+enum CondTag : uint8_t {
   kCondTrue = 1, kCondFalse = 2,
   kCondAnd = 3, kCondOr = 4,  // count, COND...
   kCondNot = 5,               // COND
@@ -87,7 +87,7 @@ inline constexpr unsigned kCompareOps = 6;       // < <= == != >= >
 inline constexpr unsigned kPlayModes = 32;
 
 // Actions.
-enum ActTag : std::uint8_t {
+enum ActTag : uint8_t {
   kActPos = 1,             // REGION
   kActBtoRegion = 2,       // 2..5: + 0 untyped, + 1 + kick type: REGION
   kActBtoPlayers = 6,      // 6..9: same, PLIST
@@ -107,15 +107,15 @@ enum ActTag : std::uint8_t {
 
 // Transitions: a varint T = kind | 4 if a condition follows | (n + 1) << 3
 // when n directives follow (0 << 3: no `:directives`). nextStep: UINT id first.
-enum TransTag : std::uint8_t { kTransNext = 1, kTransFinish = 2, kTransAbort = 3 };
-inline constexpr std::uint8_t kTransHasCondition = 4;
+enum TransTag : uint8_t { kTransNext = 1, kTransFinish = 2, kTransAbort = 3 };
+inline constexpr uint8_t kTransHasCondition = 4;
 inline constexpr unsigned kTransDirectivesShift = 3;
 
 // Directives: a varint ((action count << 1 | 1 for `dont`) + 1), PLIST, ACTION...
-inline constexpr std::uint64_t kDirDont = 1;
+inline constexpr uint64_t kDirDont = 1;
 
 // Step flags.
-inline constexpr std::uint8_t kStepWait = 1, kStepAbort = 2, kStepCondition = 4, kStepComments = 8;
+inline constexpr uint8_t kStepWait = 1, kStepAbort = 2, kStepCondition = 4, kStepComments = 8;
 
 // Setplay flags (a varint).
 inline constexpr unsigned kSpId = 1, kSpInvertible = 2, kSpInvertibleTrue = 4, kSpVersion = 8, kSpFreeText = 16,
