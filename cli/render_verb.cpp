@@ -49,7 +49,7 @@ int run_render(int argc, char** argv) {
   po::positional_options_description positional;
   options.add_options()
       ("setplay", po::value(&setplay_name)->value_name("NAME"), "draw only the setplay with this name")
-      ("league", po::value(&league_name)->value_name("2d|3d|msl|ssl|spl"), "the field to draw (default 2d)")
+      ("league", po::value(&league_name)->value_name("2d|3d|msl|ssl|spl"), "the field to draw and check (default 2d)")
       ("output,o", po::value(&output)->value_name("FILE"),
        "write FILE.svg or FILE.html, atomically (default `-`: standard output)")
       ("format", po::value(&format)->value_name("svg|html"),

@@ -298,14 +298,27 @@ def many_steps(tmp):
     for verb in verbs if FULL else verbs[:1]:  # ~10 s each in Debug, three times that under ASan
         r = run([*verb, f"s{big}.setplay"], tmp, label=f"{' '.join(verb)}: {big} steps")
         expect(r, 0)
-    check_linear("steps", times, small, big)
+    check_linear("lint", "steps", times, small, big)
 
 
-def check_linear(what, times, small, big):
+def check_linear(verb, what, times, small, big):
     """10x the input must not take 30x the time (a quadratic pass takes 100x)."""
     ratio = times[big] / max(times[small], 0.05)
-    print(f"  10x the {what} took {ratio:.1f}x the time")
-    check(ratio < 30, f"lint of {big} {what} took {ratio:.1f}x the time of {small}: superlinear")
+    print(f"  {verb}: 10x the {what} took {ratio:.1f}x the time")
+    check(ratio < 30, f"{verb} of {big} {what} took {ratio:.1f}x the time of {small}: superlinear")
+
+
+def check_render_linear(tmp, what, sizes, text_of, max_stderr=64 << 10):
+    """render of text_of(n) for both sizes: each drawing written, the time linear."""
+    times = {}
+    for n in sizes:
+        write(f"{tmp}/{what}{n}.setplay", text_of(n))
+        r = run(["render", "-o", f"{what}{n}.svg", f"{what}{n}.setplay"], tmp, label=f"render: {n} {what}")
+        expect(r, 0, max_stderr=max_stderr)
+        times[n] = r.seconds
+        check(os.path.getsize(f"{tmp}/{what}{n}.svg") > n * 100, "the drawing is written")
+        os.unlink(f"{tmp}/{what}{n}.svg")
+    check_linear("render", what, times, *sizes)
 
 
 def many_roles_text(n):
@@ -330,7 +343,7 @@ def many_roles(tmp):
         times[n] = r.seconds
     r = run(["lint", f"r{big}.setplay"], tmp, label=f"lint: {big} roles, default error cap")
     expect(r, 1, "SP1004", rf"r{big}\.setplay:2:\d+")
-    check_linear("roles", times, small, big)
+    check_linear("lint", "roles", times, small, big)
 
 
 def many_participants_text(n):
@@ -347,16 +360,7 @@ def render_many_steps(tmp):
     # 12,500 steps 0.85 s, 100,000 steps 16.75 s); the steps are indexed
     # once now. At these sizes the drawing itself dominates, so this guards
     # against worse than that scan; render_many_participants catches a scan.
-    times = {}
-    small, big = (1_000, 10_000) if SANITIZED else (2_000, 20_000)
-    for steps in (small, big):
-        write(f"{tmp}/s{steps}.setplay", chain(steps))
-        r = run(["render", "-o", f"s{steps}.svg", f"s{steps}.setplay"], tmp, label=f"render: one setplay, {steps} steps")
-        expect(r, 0)
-        times[steps] = r.seconds
-        check(os.path.getsize(f"{tmp}/s{steps}.svg") > steps * 100, "the drawing is written")
-        os.unlink(f"{tmp}/s{steps}.svg")
-    check_linear("steps", times, small, big)
+    check_render_linear(tmp, "steps", (1_000, 10_000) if SANITIZED else (2_000, 20_000), chain)
 
 
 @case
@@ -365,16 +369,8 @@ def render_many_participants(tmp):
     # 19: 10,000 took 0.28 s, 80,000 9.44 s). Sets now. In a Debug build the
     # scan made 50,000 take 35x the time of 5,000 (at 15,000 under ASan the
     # drawing dominates and the ratio says less).
-    times = {}
-    small, big = (1_500, 15_000) if SANITIZED else (5_000, 50_000)
-    for n in (small, big):
-        write(f"{tmp}/p{n}.setplay", many_participants_text(n))
-        r = run(["render", "-o", f"p{n}.svg", f"p{n}.setplay"], tmp, label=f"render: one step, {n} participants")
-        expect(r, 0, max_stderr=1 << 30)
-        times[n] = r.seconds
-        check(os.path.getsize(f"{tmp}/p{n}.svg") > n * 100, "the drawing is written")
-        os.unlink(f"{tmp}/p{n}.svg")
-    check_linear("participants", times, small, big)
+    check_render_linear(tmp, "participants", (1_500, 15_000) if SANITIZED else (5_000, 50_000),
+                        many_participants_text, max_stderr=1 << 30)
 
 
 @case
@@ -1199,7 +1195,7 @@ def fmt_check_cost(tmp):
         times[size] = r.seconds
     print(f"  fmt --check / fmt: {r.seconds / max(plain.seconds, 0.05):.1f}x")
     check(r.seconds < 3 * plain.seconds + 0.5, f"fmt --check {r.seconds:.1f} s against fmt {plain.seconds:.1f} s")
-    check_linear("setplays", times, n // 10, n)
+    check_linear("fmt --check", "setplays", times, n // 10, n)
 # --- cases: the same file twice, output over input (issue 20, items 15 and 16) --
 
 @case
