@@ -4,6 +4,7 @@
 //
 //   setplaytool encode --strip -o play.spb play.setplay
 //   walk_playbook play.spb [ID]      (ID: only the setplay with that :id)
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 

@@ -4,6 +4,7 @@
 // are reported with a byte offset by both readers, never a crash.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

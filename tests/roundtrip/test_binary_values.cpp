@@ -7,6 +7,7 @@
 // naming the value.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 

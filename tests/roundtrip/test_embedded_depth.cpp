@@ -5,6 +5,7 @@
 // their parent correctly (the skipper keeps an explicit stack of open nodes).
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <string>
 
 #include "setplay/embedded/crc32.hpp"
