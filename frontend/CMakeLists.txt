@@ -12,20 +12,12 @@ add_library(setplay_frontend
   xml/keyword_args.cpp
   xml/values.cpp
   xml/document.cpp
-  xml/read_setplay.cpp
-  xml/read_players.cpp
+  xml/read_forms.cpp
   xml/read_geometry.cpp
-  xml/read_conditions.cpp
-  xml/read_actions.cpp
-  xml/read_steps.cpp
   sexpr/lexer.cpp
   sexpr/parser.cpp
-  sexpr/read_setplay.cpp
-  sexpr/read_players.cpp
-  sexpr/read_geometry.cpp
-  sexpr/read_conditions.cpp
-  sexpr/read_actions.cpp
-  sexpr/read_steps.cpp)
+  sexpr/read_forms.cpp
+  sexpr/read_geometry.cpp)
 add_library(setplay::frontend ALIAS setplay_frontend)
 set_target_properties(setplay_frontend PROPERTIES EXPORT_NAME frontend OUTPUT_NAME setplay_frontend)
 target_include_directories(setplay_frontend PUBLIC

@@ -1,6 +1,7 @@
-// Recursive descent over tokens, building the IR directly. Shared machinery
-// lives here (token stream, open-form stack, keyword arguments, recovery);
-// the read_*.cpp files hold one family of forms each.
+// Recursive descent over tokens, building the IR directly. The machinery of
+// the syntax lives here (token stream, open-form stack, keyword arguments,
+// recovery); the constructs are read by forms/read_*.hpp through the form
+// cursor (cursor.hpp), entered from read_forms.cpp and read_geometry.cpp.
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../forms/comment_sink.hpp"
 #include "forms.hpp"
 #include "lexer.hpp"
 #include "setplay/frontend/read.hpp"
@@ -32,13 +34,9 @@ class Parser {
   // returns the comments after the last form.
   ir::Comments each_setplay(const SetplayHandler& handle);
 
-  // --- forms, one family per file ---
+  // --- forms: each reads one construct at the current token ---
   std::optional<ir::Setplay> setplay();
-  std::optional<ir::Parameter> parameter();
-  std::optional<ir::Step> step();
   std::optional<ir::Participation> participation();
-  std::optional<ir::Transition> transition();
-  std::optional<ir::Directive> directive();
   std::optional<ir::Action> action();
   std::optional<ir::Condition> condition();
   std::optional<ir::PlayerRef> player_ref(bool in_players_list = false);
@@ -121,18 +119,9 @@ class Parser {
   std::optional<std::string_view> expect_form(Items items);
   void note_spelling(ir::SpellingNote::Kind kind, SourceRange range, std::string_view form = {});
 
-  // Comments not owned by the token that starts a commentable node go to the
-  // innermost commentable node being built.
-  class CommentSink {
-   public:
-    CommentSink(Parser& parser, ir::Comments& comments) : parser_(parser) { parser_.sinks_.push_back(&comments); }
-    ~CommentSink() { parser_.sinks_.pop_back(); }
-    CommentSink(const CommentSink&) = delete;
-    CommentSink& operator=(const CommentSink&) = delete;
-
-   private:
-    Parser& parser_;
-  };
+  using CommentSink = forms::CommentSink<Parser>;
+  void push_sink(ir::Comments& comments) { sinks_.push_back(&comments); }
+  void pop_sink() { sinks_.pop_back(); }
 
  private:
   friend class KeywordArgs;

@@ -1,5 +1,8 @@
-// Points, regions and attention objects (docs/language.md §6, §7).
-#include "reader.hpp"
+// Points, regions and attention objects (docs/language.md §6, §7): points and
+// regions are read by forms/read_geometry.hpp; here `<sum>`, `<pt>` and the
+// elements that hold a point or a region.
+#include "../forms/read_geometry.hpp"
+#include "cursor.hpp"
 
 namespace setplay::xml {
 
@@ -22,56 +25,44 @@ std::optional<ir::Region> Reader::region_in(const XMLElement* holder) {
 }
 
 std::optional<ir::Point> Reader::point(const XMLElement* e) {
+  Cursor c(*this, e);
+  return forms::read_point(c);
+}
+
+std::optional<ir::Region> Reader::region(const XMLElement* e) {
+  Cursor c(*this, e);
+  return forms::read_region(c);
+}
+
+std::optional<ir::Point> Reader::point_sum(const XMLElement* e) {
+  SourceRange at = range(e);
+  no_attributes(e);
+  std::optional<ir::Point> lhs, rhs;
+  std::size_t count = 0;
+  bool ok = true;
+  Children children(*this, e);
+  for (const XMLElement* c = children.next(); c != nullptr; c = children.next()) {
+    if (++count > 2) {  // as the s-expression reader does for a third point
+      flush_comments();
+      report(diag::unexpected_argument(loc(c), what(c), "<sum>"));
+      ok = false;
+      continue;
+    }
+    (count == 1 ? lhs : rhs) = point(c);
+    ok = ok && (count == 1 ? lhs : rhs).has_value();
+  }
   flush_comments();
-  std::string_view name = e->Name();
-  if (!fits(Kind::point, name)) {
-    reject(e, Kind::point);
+  if (count < 2) {
+    report(diag::wrong_arity(loc(e), "<sum>", "2 points", count));
     return std::nullopt;
   }
+  if (!ok) return std::nullopt;
+  return ir::Point{ir::PtSum{std::move(*lhs), std::move(*rhs)}, at};
+}
+
+// <pt x y/> | <pt><ball/></pt> | <pt><player>REF</player></pt>
+std::optional<ir::Point> Reader::pt(const XMLElement* e) {
   SourceRange at = range(e);
-  if (name == "param" || name == "ptVar") {
-    auto ref = param_form(e, ir::ParamType::point);
-    if (!ref) return std::nullopt;
-    if (name == "param") ref->written_type.reset();  // a bare name in the s-expression syntax
-    return ir::Point{*ref, at};
-  }
-  if (name == "sum") {
-    no_attributes(e);
-    std::optional<ir::Point> lhs, rhs;
-    std::size_t count = 0;
-    bool ok = true;
-    Children children(*this, e);
-    for (const XMLElement* c = children.next(); c != nullptr; c = children.next()) {
-      if (++count > 2) {  // as the s-expression reader does for a third point
-        flush_comments();
-        report(diag::unexpected_argument(loc(c), what(c), "<sum>"));
-        ok = false;
-        continue;
-      }
-      (count == 1 ? lhs : rhs) = point(c);
-      ok = ok && (count == 1 ? lhs : rhs).has_value();
-    }
-    flush_comments();
-    if (count < 2) {
-      report(diag::wrong_arity(loc(e), "<sum>", "2 points", count));
-      return std::nullopt;
-    }
-    if (!ok) return std::nullopt;
-    return ir::Point{ir::PtSum{std::move(*lhs), std::move(*rhs)}, at};
-  }
-  if (name == "ptRel") {
-    XmlArgs args(*this, e, keys_of(FormId::pt_rel));
-    std::optional<ir::DecimalValue> x, y;
-    std::optional<ir::Point> base;
-    while (auto key = args.next()) {
-      if (*key == 0) x = decimal(e, args.attribute(), args.element(), "`x`");
-      if (*key == 1) y = decimal(e, args.attribute(), args.element(), "`y`");
-      if (*key == 2) base = point_in(args.element());
-    }
-    if (!args.finish() || !x || !y || !base) return std::nullopt;
-    return ir::Point{ir::PtRel{std::move(*x), std::move(*y), std::move(*base)}, at};
-  }
-  // <pt x y/> | <pt><ball/></pt> | <pt><player>REF</player></pt>
   XmlArgs args(*this, e, keys_of(FormId::pt));
   std::optional<ir::DecimalValue> x, y;
   std::optional<ir::PlayerRef> player;
@@ -113,81 +104,6 @@ std::optional<ir::Point> Reader::point(const XMLElement* e) {
   }
   if (!x || !y) return std::nullopt;
   return ir::Point{ir::PtFixed{std::move(*x), std::move(*y)}, at};
-}
-
-std::optional<ir::Region> Reader::region(const XMLElement* e) {
-  flush_comments();
-  std::string_view name = e->Name();
-  if (!fits(Kind::region, name)) {
-    reject(e, Kind::region);
-    return std::nullopt;
-  }
-  SourceRange at = range(e);
-  if (name == "param" || name == "regVar") {
-    // A bare name where a region is expected is a region parameter.
-    auto ref = param_form(e, ir::ParamType::region);
-    if (!ref) return std::nullopt;
-    if (name == "param") ref->written_type.reset();
-    return ir::Region{*ref, at};
-  }
-  if (fits(Kind::point, name)) {
-    auto p = point(e);
-    if (!p) return std::nullopt;
-    return ir::Region{std::move(*p), at};
-  }
-  if (name == "regNamed") {
-    XmlArgs args(*this, e, keys_of(FormId::reg_named));
-    std::optional<std::string> region_name;
-    SourceRange name_range;
-    while (args.next()) {
-      name_range = loc_value(e, args.attribute()).range;
-      region_name = name_value(e, args.attribute(), "a region name");
-    }
-    if (!args.finish() || !region_name) return std::nullopt;
-    return ir::Region{ir::RegNamed{*region_name, name_range}, at};
-  }
-  if (name == "arc") {
-    XmlArgs args(*this, e, keys_of(FormId::arc));
-    std::optional<ir::Point> center;
-    std::optional<ir::DecimalValue> values[4];
-    bool ok = true;
-    while (auto key = args.next()) {
-      if (*key == 0) {
-        center = point_in(args.element());
-        ok = ok && center.has_value();
-      } else {
-        constexpr std::string_view what[] = {"`radius_small`", "`radius_large`", "`angle_begin`", "`angle_span`"};
-        values[*key - 1] = decimal(e, args.attribute(), args.element(), what[*key - 1]);
-        ok = ok && values[*key - 1].has_value();
-      }
-    }
-    if (!args.finish() || !ok || !center || !values[1]) return std::nullopt;
-    return ir::Region{ir::Arc{std::move(*center), std::move(values[0]), std::move(*values[1]), std::move(values[2]),
-                              std::move(values[3])},
-                      at};
-  }
-  // triang / rec: `<points>` with a fixed count
-  const std::size_t want = name == "triang" ? 3 : 2;
-  XmlArgs args(*this, e, keys_of(FormId::triang));
-  std::vector<ir::Point> points;
-  bool ok = true;
-  while (args.next()) {
-    std::size_t count = 0;
-    list(args.element(), true, [&](const XMLElement* p) {
-      auto pt = point(p);
-      if (pt) points.push_back(std::move(*pt));
-      ok = ok && pt.has_value();
-      ++count;
-      return pt.has_value();
-    });
-    if (count != want) {
-      report(diag::wrong_arity(loc(args.element()), fmt::format("<{}>", name), fmt::format("{} points", want), count));
-      ok = false;
-    }
-  }
-  if (!args.finish() || !ok || points.size() != want) return std::nullopt;
-  if (want == 3) return ir::Region{ir::Triang{{std::move(points[0]), std::move(points[1]), std::move(points[2])}}, at};
-  return ir::Region{ir::Rec{{std::move(points[0]), std::move(points[1])}}, at};
 }
 
 std::optional<ir::Object> Reader::object(const XMLElement* e) {

@@ -1,8 +1,9 @@
 // The XML reader: walks the tinyxml2 tree and builds the same IR, with the
 // same diagnostic kinds, as the s-expression reader does for the same
-// mistake. Shared machinery lives here (locations, keyword tables, comment
-// routing, values); the read_*.cpp files hold one family of forms each.
-// tinyxml2 stays private to this folder.
+// mistake. The machinery of the syntax lives here (locations, keyword
+// tables, comment routing, values); the constructs are read by
+// forms/read_*.hpp through the form cursor (cursor.hpp), entered from
+// read_forms.cpp and read_geometry.cpp. tinyxml2 stays private to this folder.
 #pragma once
 
 #include <optional>
@@ -14,6 +15,7 @@
 #include <fmt/format.h>
 #include <tinyxml2.h>
 
+#include "../forms/comment_sink.hpp"
 #include "prescan.hpp"
 #include "xml_text.hpp"
 #include "setplay/frontend/read.hpp"
@@ -54,19 +56,21 @@ class Reader {
   // comments after the last one.
   ir::Comments each_setplay(const tinyxml2::XMLDocument& doc, const SetplayHandler& handle);
 
-  // --- forms, one family per file ---
+  // --- forms: each reads one construct from its element ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
-  std::optional<ir::Parameter> parameter(const XMLElement* e);
-  std::optional<ir::Step> step(const XMLElement* e);
   std::optional<ir::Participation> participation(const XMLElement* e);
-  std::optional<ir::Transition> transition(const XMLElement* e);
-  std::optional<ir::Directive> directive(const XMLElement* e);
   std::optional<ir::Action> action(const XMLElement* e);
   std::optional<ir::Condition> condition(const XMLElement* e);
   std::optional<ir::PlayerRef> player_ref(const XMLElement* e, bool declaring = false);
   std::optional<ir::Point> point(const XMLElement* e);
   std::optional<ir::Region> region(const XMLElement* e);
   std::optional<ir::Object> object(const XMLElement* e);
+  // The point forms spelled apart from the s-expression ones (the others are
+  // read by forms/read_geometry.hpp).
+  std::optional<ir::Point> point_sum(const XMLElement* e);
+  std::optional<ir::Point> pt(const XMLElement* e);
+  // `<comment>free text</comment>`: all its text, verbatim.
+  std::optional<ir::FreeText> free_text(const XMLElement* holder);
 
   // --- keyword elements: `<key>` holding one form, or a list ---
   // Calls `value` with the one form inside `holder`; reports none or more.
@@ -126,26 +130,18 @@ class Reader {
   // Gives pending comments to the innermost commentable node being built.
   void flush_comments();
   void collect(const tinyxml2::XMLComment* c);
-  class CommentSink {
-   public:
-    CommentSink(Reader& r, ir::Comments& c) : r_(r) { r_.sinks_.push_back(&c); }
-    ~CommentSink() {
-      r_.flush_comments();
-      r_.sinks_.pop_back();
-    }
-    CommentSink(const CommentSink&) = delete;
-    CommentSink& operator=(const CommentSink&) = delete;
-
-   private:
-    Reader& r_;
-  };
+  using CommentSink = forms::CommentSink<Reader>;
+  void push_sink(ir::Comments& comments) { sinks_.push_back(&comments); }
+  void pop_sink() {
+    flush_comments();
+    sinks_.pop_back();
+  }
 
  private:
   friend class XmlArgs;
   friend class Children;
   const TagSpan* tag(const XMLElement* e) const;
   bool root(const XMLElement* e);
-  void free_text(const XMLElement* holder, ir::Setplay& sp);
 
   const SourceFile& source_;
   FileId file_;

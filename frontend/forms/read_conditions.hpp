@@ -1,0 +1,139 @@
+// Conditions (docs/language.md §8), read once for both syntaxes against a
+// form cursor (cursor.hpp). Play modes (§9) and comparisons are read by the
+// cursor, since their arguments are positional in one syntax and attributes
+// in the other.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "../common/assemble.hpp"
+#include "cursor.hpp"
+
+namespace setplay::forms {
+
+template <typename C>
+std::optional<ir::Condition> read_condition(C& c) {
+  ir::Condition cond;
+  auto sink = c.attach(cond.comments);
+  auto head = c.head(Kind::condition);
+  if (!head) return std::nullopt;
+  const std::string_view h = *head;
+
+  if (assemble::is_constant_condition(h)) {
+    auto range = c.no_arguments();
+    if (!range) return std::nullopt;
+    cond.range = *range;
+    cond.value = assemble::constant_condition(h);
+    return cond;
+  }
+  if (assemble::is_logical_condition(h)) {
+    std::vector<ir::Condition> operands;
+    bool ok = true;
+    std::size_t count = 0;
+    auto range = c.items(Kind::condition, [&](C& item) {
+      auto operand = read_condition(item);
+      ok = ok && operand.has_value();
+      if (operand) operands.push_back(std::move(*operand));
+      ++count;
+    });
+    if (!range) return std::nullopt;
+    cond.range = *range;
+    if (h == "not" ? count != 1 : count == 0) {
+      c.report(diag::wrong_arity(c.head_loc(), c.form_name(h),
+                                 h == "not" ? "exactly 1 condition" : "at least 1 condition", count));
+      return std::nullopt;
+    }
+    if (!ok) return std::nullopt;
+    cond.value = assemble::logical_condition(h, std::move(operands));
+    return cond;
+  }
+  if (h == "playm") {
+    auto mode = c.play_mode(cond.range);
+    if (!mode) return std::nullopt;
+    cond.value = std::move(*mode);
+    return cond;
+  }
+  if (assemble::is_comparison_condition(h)) {
+    auto cmp = c.comparison(h, cond.range);
+    if (!cmp) return std::nullopt;
+    cond.value = assemble::comparison_condition(h, *cmp);
+    return cond;
+  }
+  if (h == "bpos") {
+    typename C::Keywords args(c, FormId::bpos);
+    if (!args.opened()) return std::nullopt;
+    std::optional<ir::Region> r;
+    while (args.next()) r = args.region();
+    bool complete = args.finish();
+    cond.range = args.range();
+    if (!complete || !r) return std::nullopt;
+    cond.value = ir::CondBallPos{std::move(*r)};
+    return cond;
+  }
+  if (h == "ppos") {
+    typename C::Keywords args(c, FormId::ppos);
+    if (!args.opened()) return std::nullopt;
+    ir::CondPlayerPos ppos;
+    bool ok = true;
+    while (auto key = args.next()) {
+      switch (*key) {
+        case 0: {
+          auto players = args.player_list();
+          ok = ok && players.has_value();
+          if (players) ppos.players = std::move(*players);
+          break;
+        }
+        case 1: ppos.min = args.integer_value(); ok = ok && ppos.min.has_value(); break;
+        case 2: ppos.max = args.integer_value(); ok = ok && ppos.max.has_value(); break;
+        default: {
+          auto r = args.region();
+          ok = ok && r.has_value();
+          if (r) ppos.region = std::move(*r);
+        }
+      }
+    }
+    bool complete = args.finish();
+    cond.range = args.range();
+    if (!complete || !ok) return std::nullopt;
+    cond.value = std::move(ppos);
+    return cond;
+  }
+  if (assemble::is_players_condition(h)) {
+    typename C::Keywords args(c, FormId::bowner);
+    if (!args.opened()) return std::nullopt;
+    std::optional<ir::PlayerList> players;
+    while (args.next()) players = args.player_list();
+    bool complete = args.finish();
+    cond.range = args.range();
+    if (!complete || !players) return std::nullopt;
+    cond.value = assemble::players_condition(h, std::move(*players));
+    return cond;
+  }
+  // canPassPl / canPassReg
+  const bool to_region = h == "canPassReg";
+  typename C::Keywords args(c, FormId::can_pass_pl);
+  if (!args.opened()) return std::nullopt;
+  std::optional<ir::PlayerList> from, to_players;
+  std::optional<ir::Region> to_reg;
+  while (auto key = args.next()) {
+    if (*key == 0) {
+      from = args.player_list();
+    } else if (to_region) {
+      to_reg = args.region();
+    } else {
+      to_players = args.player_list();
+    }
+  }
+  bool complete = args.finish();
+  cond.range = args.range();
+  if (!complete || !from || (to_region ? !to_reg : !to_players)) return std::nullopt;
+  if (to_region) {
+    cond.value = ir::CondCanPassRegion{std::move(*from), std::move(*to_reg)};
+  } else {
+    cond.value = ir::CondCanPassPlayer{std::move(*from), std::move(*to_players)};
+  }
+  return cond;
+}
+
+}  // namespace setplay::forms

@@ -1,0 +1,133 @@
+// Points and regions (docs/language.md §7), read once for both syntaxes
+// against a form cursor (cursor.hpp). The cursor reads what is spelled
+// differently: bare parameter names (s-expressions), `(+ P P)` / `<sum>`,
+// and `pt`, whose `ball` is a bare word in one syntax and an element in the
+// other.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cursor.hpp"
+
+namespace setplay::forms {
+
+template <typename C>
+std::optional<ir::Point> read_point(C& c) {
+  std::optional<ir::ParamRef> bare;
+  if (c.bare_param(bare)) return bare ? std::optional<ir::Point>(ir::Point{*bare, bare->range}) : std::nullopt;
+  auto head = c.head(Kind::point);
+  if (!head) return std::nullopt;
+  const std::string_view h = *head;
+  if (h == "param" || h == "ptVar") {
+    auto ref = c.param_form(ir::ParamType::point);
+    if (!ref) return std::nullopt;
+    if (h == "param") ref->written_type.reset();  // a bare name in the s-expression syntax
+    SourceRange range = ref->range;
+    return ir::Point{std::move(*ref), range};
+  }
+  if (h == "+" || h == "sum") return c.point_sum();
+  if (h == "ptRel") {
+    typename C::Keywords args(c, FormId::pt_rel);
+    if (!args.opened()) return std::nullopt;
+    std::optional<ir::DecimalValue> x, y;
+    std::optional<ir::Point> base;
+    while (auto key = args.next()) {
+      if (*key == 0) x = args.decimal();
+      if (*key == 1) y = args.decimal();
+      if (*key == 2) base = args.point();
+    }
+    bool complete = args.finish();
+    if (!complete || !x || !y || !base) return std::nullopt;
+    return ir::Point{ir::PtRel{std::move(*x), std::move(*y), std::move(*base)}, args.range()};
+  }
+  return c.pt();
+}
+
+template <typename C>
+std::optional<ir::Region> read_region(C& c) {
+  std::optional<ir::ParamRef> bare;
+  if (c.bare_param(bare)) return bare ? std::optional<ir::Region>(ir::Region{*bare, bare->range}) : std::nullopt;
+  auto head = c.head(Kind::region);
+  if (!head) return std::nullopt;
+  const std::string_view h = *head;
+  if (h == "param" || h == "regVar") {
+    // A bare name where a region is expected is a region parameter.
+    auto ref = c.param_form(ir::ParamType::region);
+    if (!ref) return std::nullopt;
+    if (h == "param") ref->written_type.reset();
+    SourceRange range = ref->range;
+    return ir::Region{std::move(*ref), range};
+  }
+  if (c.fits(Kind::point, h)) {
+    auto p = read_point(c);
+    if (!p) return std::nullopt;
+    SourceRange range = p->range;
+    return ir::Region{std::move(*p), range};
+  }
+  if (h == "regNamed") {
+    typename C::Keywords args(c, FormId::reg_named);
+    if (!args.opened()) return std::nullopt;
+    std::optional<std::string> name;
+    SourceRange name_range;
+    while (args.next()) {
+      name_range = args.value_range();
+      name = args.name_value("a region name");
+    }
+    bool complete = args.finish();
+    if (!complete || !name) return std::nullopt;
+    return ir::Region{ir::RegNamed{*name, name_range}, args.range()};
+  }
+  if (h == "arc") {
+    typename C::Keywords args(c, FormId::arc);
+    if (!args.opened()) return std::nullopt;
+    std::optional<ir::Point> center;
+    std::optional<ir::DecimalValue> values[4];
+    bool ok = true;
+    while (auto key = args.next()) {
+      if (*key == 0) {
+        center = args.point();
+        ok = ok && center.has_value();
+      } else {
+        values[*key - 1] = args.decimal();
+        ok = ok && values[*key - 1].has_value();
+      }
+    }
+    bool complete = args.finish();
+    if (!complete || !ok || !center || !values[1]) return std::nullopt;
+    return ir::Region{ir::Arc{std::move(*center), std::move(values[0]), std::move(*values[1]), std::move(values[2]),
+                              std::move(values[3])},
+                      args.range()};
+  }
+  // triang / rec: a list of a fixed count of points
+  const std::size_t want = h == "triang" ? 3 : 2;
+  typename C::Keywords args(c, FormId::triang);
+  if (!args.opened()) return std::nullopt;
+  std::vector<ir::Point> points;
+  bool ok = true;
+  while (args.next()) {
+    std::size_t count = 0;
+    auto at = args.point_list(want, [&](C& item) {
+      auto p = read_point(item);
+      if (p) points.push_back(std::move(*p));
+      ok = ok && p.has_value();
+      ++count;
+      return p.has_value();
+    });
+    if (!at) {
+      ok = false;
+    } else if (count != want) {
+      c.report(diag::wrong_arity(*at, c.form_name(h), fmt::format("{} points", want), count));
+      ok = false;
+    }
+  }
+  bool complete = args.finish();
+  if (!complete || !ok || points.size() != want) return std::nullopt;
+  if (want == 3) {
+    return ir::Region{ir::Triang{{std::move(points[0]), std::move(points[1]), std::move(points[2])}}, args.range()};
+  }
+  return ir::Region{ir::Rec{{std::move(points[0]), std::move(points[1])}}, args.range()};
+}
+
+}  // namespace setplay::forms

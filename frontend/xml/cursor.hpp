@@ -1,0 +1,184 @@
+// The form cursor (forms/cursor.hpp) over the DOM: a form is one element,
+// its keywords are attributes and child elements, its items child elements;
+// a form-level error points at the start tag.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "../common/value_limits.hpp"
+#include "reader.hpp"
+
+namespace setplay::xml {
+
+class Cursor {
+ public:
+  Cursor(Reader& reader, const XMLElement* e) : r_(reader), e_(e) {}
+
+  Reader::CommentSink attach(ir::Comments& comments) {
+    comments = r_.take_comments();
+    return Reader::CommentSink(r_, comments);
+  }
+  std::optional<std::string_view> head(Kind kind) {
+    std::string_view h = e_->Name();
+    if (!r_.fits(kind, h)) {
+      r_.reject(e_, kind);
+      return std::nullopt;
+    }
+    return h;
+  }
+  std::optional<SourceRange> no_arguments() {
+    if (!r_.no_arguments(e_)) return std::nullopt;
+    return r_.range(e_);
+  }
+  template <typename F>
+  std::optional<SourceRange> items(Kind, F item) {
+    r_.no_attributes(e_);
+    Children children(r_, e_);
+    for (const XMLElement* child = children.next(); child != nullptr; child = children.next()) {
+      Cursor sub(r_, child);
+      item(sub);
+    }
+    return r_.range(e_);
+  }
+  Location head_loc() const { return r_.loc(e_); }
+  static std::string form_name(std::string_view head) { return fmt::format("<{}>", head); }
+  static std::string key_name(const XKey& key) {
+    return key.as == KeyAs::element ? fmt::format("<{}>", key.name) : std::string(key.name);
+  }
+  // A suggestion replaces attribute text, where `<` must be a character
+  // reference (and `>` is written as one, as the XML writer does).
+  static std::string word_fix(std::string_view word);
+  void report(Diagnostic d) { r_.report(std::move(d)); }
+  std::size_t error_count() const { return r_.error_count(); }
+  // Spelling notes are the s-expression writer's; XML keeps none.
+  struct NoSpelling {};
+  static NoSpelling spelling_scope(std::vector<ir::SpellingNote>&) { return {}; }
+  std::optional<ir::Action> action() { return r_.action(e_); }
+  std::optional<ir::Participation> participation() { return r_.participation(e_); }
+  // XML has no bare players; the comments before the element go to the
+  // enclosing node, a player reference being no commentable node.
+  bool bare_player(std::optional<ir::PlayerRef>&) {
+    r_.flush_comments();
+    return false;
+  }
+  // Inside a setplay's `<players>` a `<playerRole>` declares the role, as
+  // `(playerRole ...)` does; elsewhere it stands for the bare role name.
+  static bool role_form_is_bare(bool declaring) { return !declaring; }
+  // XML has no bare parameter names: `<param name=.../>` is a form.
+  bool bare_param(std::optional<ir::ParamRef>&) {
+    r_.flush_comments();
+    return false;
+  }
+  std::optional<ir::ParamRef> param_form(ir::ParamType type) { return r_.param_form(e_, type); }
+  bool fits(Kind kind, std::string_view head) const { return r_.fits(kind, head); }
+  std::optional<ir::Point> point_sum() { return r_.point_sum(e_); }
+  std::optional<ir::Point> pt() { return r_.pt(e_); }
+
+  // Attributes: `mode`; `op` and `value`.
+  std::optional<ir::CondPlayMode> play_mode(SourceRange& range);
+  std::optional<ir::Comparison> comparison(std::string_view head, SourceRange& range);
+
+  class Keywords;
+
+ private:
+  Reader& r_;
+  const XMLElement* e_;
+};
+
+class Cursor::Keywords {
+ public:
+  Keywords(Cursor& c, FormId id) : r_(c.r_), e_(c.e_), keys_(keys_of(id)), args_(r_, e_, keys_) {}
+  Keywords(const Keywords&) = delete;
+  Keywords& operator=(const Keywords&) = delete;
+
+  static bool opened() { return true; }
+  std::optional<std::size_t> next() {
+    auto key = args_.next();
+    if (key) key_ = *key;
+    return key;
+  }
+  bool finish() { return args_.finish(); }
+  SourceRange range() const { return r_.range(e_); }
+  bool seen(std::size_t index) const { return args_.seen(index); }
+  Location key_loc(std::size_t index) const { return args_.key_location(index); }
+
+  // The value of the current key.
+  std::optional<ir::Region> region() { return r_.region_in(args_.element()); }
+  std::optional<ir::PlayerList> player_list(bool declaring = false) {
+    return r_.player_list(args_.element(), declaring);
+  }
+  std::optional<ir::IntegerValue> integer_value() {
+    return r_.integer_value(e_, args_.attribute(), args_.element(), what());
+  }
+  std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), what()); }
+  std::optional<ir::Object> object();
+  std::optional<ir::Point> point() { return r_.point_in(args_.element()); }
+  std::optional<ir::Condition> condition() { return r_.condition_in(args_.element()); }
+  std::optional<ir::PlayerRef> player();
+  std::optional<ir::Number> number(bool non_negative) {
+    return r_.number(e_, args_.attribute(), what(), non_negative);
+  }
+  std::optional<ir::Integer> integer(std::string_view what, std::int64_t min, std::int64_t max) {
+    return r_.integer(e_, args_.attribute(), what, min, max);
+  }
+  // The key's element holding a list of `items`: calls item(Cursor&) for each.
+  template <typename F>
+  bool list(Kind, bool allow_empty, bool& /*bare_single*/, SourceRange& range, F item) {
+    range = r_.range(args_.element());
+    return r_.list(args_.element(), allow_empty, [&](const XMLElement* e) {
+      Cursor sub(r_, e);
+      return item(sub);
+    });
+  }
+  std::optional<std::string> name_value(std::string_view what) { return r_.name_value(e_, args_.attribute(), what); }
+  SourceRange value_range() const { return r_.loc_value(e_, args_.attribute()).range; }
+  // The key's element holding `want` points: calls item(Cursor&) for each;
+  // where the element stands.
+  template <typename F>
+  std::optional<Location> point_list(std::size_t /*want*/, F item) {
+    r_.list(args_.element(), true, [&](const XMLElement* p) {
+      Cursor sub(r_, p);
+      return item(sub);
+    });
+    return r_.loc(args_.element());
+  }
+  std::optional<ir::Integer> player_number() {
+    return r_.integer(e_, args_.attribute(), "a player number", 0, limits::kMaxJersey);
+  }
+  std::optional<std::string> name_value() { return r_.name_value(e_, args_.attribute(), what()); }
+  // A word of a closed set (a team, a ball-move type) in an attribute: its
+  // value, or nothing after reporting `unknown`.
+  template <typename Parse, typename Unknown>
+  auto word(Parse parse, Unknown unknown, std::string_view /*expected*/) -> decltype(parse(std::string_view{})) {
+    std::string_view text = trim_xml_space(args_.attribute()->Value());
+    auto value = parse(text);
+    if (!value) r_.report(unknown(r_.loc_value(e_, args_.attribute()), text));
+    return value;
+  }
+
+  // `version`: a name or a number.
+  std::optional<std::string> version();
+  std::optional<ir::FreeText> free_text() { return r_.free_text(args_.element()); }
+  // `<steps>`: calls item(Cursor&) for each step.
+  template <typename F>
+  void steps(F item) {
+    r_.list(args_.element(), false, [&](const XMLElement* e) {
+      Cursor sub(r_, e);
+      return item(sub);
+    });
+  }
+
+  // The current key in a message: "`id`".
+  std::string what() const { return fmt::format("`{}`", keys_[key_].name); }
+
+ private:
+
+  Reader& r_;
+  const XMLElement* e_;
+  std::span<const XKey> keys_;
+  XmlArgs args_;
+  std::size_t key_ = 0;
+};
+
+}  // namespace setplay::xml

@@ -1,0 +1,214 @@
+// The construct readers (forms/read_*.hpp) over elements: their entry
+// points, and what is spelled in the DOM rather than in keywords: the
+// setplay's `version` and `<comment>`, participants, play modes and
+// comparisons (attributes), and the elements that hold a list of players, a
+// player or a condition.
+#include "../common/value_limits.hpp"
+#include "../forms/read_actions.hpp"
+#include "../forms/read_conditions.hpp"
+#include "../forms/read_players.hpp"
+#include "../forms/read_setplay.hpp"
+#include "cursor.hpp"
+
+namespace setplay::xml {
+
+namespace {
+// Free text goes back between `(` and `)`: its parentheses must balance.
+std::optional<std::string> unbalanced(std::string_view text) {
+  std::size_t depth = 0;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')') {
+      if (depth == 0) return std::string("a `)` closes nothing");
+      --depth;
+    }
+  }
+  if (depth > 0) return fmt::format("{} `(` never closed", depth);
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<ir::Setplay> Reader::setplay(const XMLElement* e) {
+  Cursor c(*this, e);
+  return forms::read_setplay(c);
+}
+
+std::optional<std::string> Cursor::Keywords::version() {
+  std::string_view text = trim_xml_space(args_.attribute()->Value());
+  if (is_setplay_name(text) || is_setplay_number(text)) return std::string(text);
+  r_.report(diag::wrong_value_kind(r_.loc_value(e_, args_.attribute()), "a version token (a name or a number)",
+                                   fmt::format("`{}`", text)));
+  return std::nullopt;
+}
+
+// `<comment>free text</comment>`: all its text, verbatim.
+std::optional<ir::FreeText> Reader::free_text(const XMLElement* holder) {
+  no_attributes(holder);
+  std::string text;
+  for (const XMLNode* n = holder->FirstChild(); n != nullptr; n = n->NextSibling()) {
+    if (const auto* t = n->ToText()) {
+      text += t->Value() != nullptr ? t->Value() : "";
+    } else if (const auto* c = n->ToComment()) {
+      collect(c);
+    } else if (const auto* child = n->ToElement()) {
+      flush_comments();
+      report(diag::unexpected_argument(loc(child), what(child), "<comment>"));
+      return std::nullopt;
+    }
+  }
+  flush_comments();
+  if (auto why = unbalanced(text)) {
+    report(diag::xml_unbalanced_free_text(loc(holder), *why));
+    return std::nullopt;
+  }
+  return ir::FreeText{std::move(text), range(holder)};
+}
+
+std::optional<ir::PlayerRef> Cursor::Keywords::player() {
+  std::optional<ir::PlayerRef> out;
+  r_.one(args_.element(), [&](const XMLElement* v) {
+    out = r_.player_ref(v);
+    return out.has_value();
+  });
+  return out;
+}
+
+std::optional<ir::Participation> Reader::participation(const XMLElement* e) {
+  ir::Participation part;
+  part.comments = take_comments();
+  CommentSink sink(*this, part.comments);
+  const std::string_view h = e->Name();
+  if (!fits(Kind::participation, h)) {
+    reject(e, Kind::participation);
+    return std::nullopt;
+  }
+  part.range = range(e);
+  if (h != "at") {
+    auto who = player_ref(e);
+    if (!who) return std::nullopt;
+    part.player = std::move(*who);
+    return part;
+  }
+  no_attributes(e);
+  std::optional<ir::PlayerRef> who;
+  std::optional<ir::Region> where;
+  std::size_t count = 0;
+  Children children(*this, e);
+  for (const XMLElement* c = children.next(); c != nullptr; c = children.next()) {
+    ++count;
+    if (count == 1) {
+      who = player_ref(c);
+    } else if (count == 2) {
+      where = region(c);
+    } else {
+      flush_comments();
+      report(diag::unexpected_argument(loc(c), what(c), "<at>"));
+    }
+  }
+  if (count < 2) {
+    report(diag::wrong_arity(loc(e), "<at>", "a player and a region", count));
+    return std::nullopt;
+  }
+  if (!who || !where || count > 2) return std::nullopt;
+  part.player = std::move(*who);
+  part.at = std::move(*where);
+  return part;
+}
+
+std::optional<ir::Action> Reader::action(const XMLElement* e) {
+  Cursor c(*this, e);
+  return forms::read_action(c);
+}
+
+std::optional<ir::Object> Cursor::Keywords::object() {
+  std::optional<ir::Object> out;
+  r_.one(args_.element(), [&](const XMLElement* v) {
+    out = r_.object(v);
+    return out.has_value();
+  });
+  return out;
+}
+
+std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
+  Cursor c(*this, e);
+  return forms::read_condition(c);
+}
+
+std::optional<ir::Condition> Reader::condition_in(const XMLElement* holder) {
+  std::optional<ir::Condition> out;
+  one(holder, [&](const XMLElement* v) {
+    out = condition(v);
+    return out.has_value();
+  });
+  return out;
+}
+
+std::string Cursor::word_fix(std::string_view word) {
+  std::string out;
+  for (char c : word) {
+    if (c == '<') {
+      out += "&lt;";
+    } else if (c == '>') {
+      out += "&gt;";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::optional<ir::CondPlayMode> Cursor::play_mode(SourceRange& range) {
+  range = r_.range(e_);
+  XmlArgs args(r_, e_, keys_of(FormId::playm));
+  std::optional<ir::PlayMode> mode;
+  SourceRange mode_range;
+  while (args.next()) {
+    Location at = r_.loc_value(e_, args.attribute());
+    mode_range = at.range;
+    mode = forms::play_mode_word(*this, trim_xml_space(args.attribute()->Value()), at);
+  }
+  if (!args.finish() || !mode) return std::nullopt;
+  return ir::CondPlayMode{*mode, mode_range};
+}
+
+std::optional<ir::Comparison> Cursor::comparison(std::string_view head, SourceRange& range) {
+  range = r_.range(e_);
+  XmlArgs args(r_, e_, keys_of(FormId::time));
+  ir::Comparison cmp;
+  bool ok = true;
+  while (auto key = args.next()) {
+    const XMLAttribute* a = args.attribute();
+    if (*key == 0) {
+      cmp.op_range = r_.loc_value(e_, a).range;
+      auto op = forms::compare_op_word(*this, trim_xml_space(a->Value()), r_.loc_value(e_, a));
+      if (op) cmp.op = *op;
+      ok = ok && op.has_value();
+    } else if (auto value = r_.integer(e_, a, fmt::format("the `<{}>` value", head), limits::comparison_minimum(head),
+                                       limits::kMaxCount)) {
+      cmp.value = *value;
+    } else {
+      ok = false;
+    }
+  }
+  if (!args.finish() || !ok) return std::nullopt;
+  return cmp;
+}
+
+std::optional<ir::PlayerRef> Reader::player_ref(const XMLElement* e, bool declaring) {
+  Cursor c(*this, e);
+  return forms::read_player_ref(c, declaring);
+}
+
+std::optional<ir::PlayerList> Reader::player_list(const XMLElement* holder, bool declaring) {
+  ir::PlayerList players;
+  players.range = range(holder);
+  bool ok = list(holder, false, [&](const XMLElement* item) {
+    auto p = player_ref(item, declaring);
+    if (p) players.items.push_back(std::move(*p));
+    return p.has_value();
+  });
+  if (!ok && players.items.empty()) return std::nullopt;
+  return players;
+}
+
+}  // namespace setplay::xml
