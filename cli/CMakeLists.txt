@@ -1,6 +1,6 @@
 # The command-line tool: glue between options, the pipeline and the terminal.
 # File helpers the tests reach too (the line diff, atomic replacement).
-add_library(setplay_cli_support STATIC diff.cpp atomic_write.cpp interrupt_cleanup.cpp)
+add_library(setplay_cli_support STATIC diff.cpp atomic_write.cpp interrupt_cleanup.cpp child_wait.cpp)
 target_include_directories(setplay_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(setplay_cli_support PRIVATE fmt::fmt)
 setplay_warnings(setplay_cli_support)

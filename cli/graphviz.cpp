@@ -10,18 +10,17 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "child_wait.hpp"
 #include "interrupt_cleanup.hpp"
 #include "setplay/ir/number_format.hpp"
 
@@ -68,36 +67,6 @@ std::optional<std::string> slurp(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-enum class Wait { exited, timed_out, lost };
-
-// Waits for `pid` to end, at most `timeout` seconds (0: no limit); a child
-// still running then is killed and reaped.
-Wait wait_for(pid_t pid, int& status, double timeout) {
-  if (!(timeout > 0)) {
-    pid_t waited = 0;
-    while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
-    }
-    return waited < 0 ? Wait::lost : Wait::exited;
-  }
-  using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
-  // Short naps first, so that a quick `dot` costs no waiting.
-  auto nap = std::chrono::milliseconds(1);
-  for (;;) {
-    const pid_t waited = waitpid(pid, &status, WNOHANG);
-    if (waited == pid) return Wait::exited;
-    if (waited < 0 && errno != EINTR) return Wait::lost;
-    const auto now = Clock::now();
-    if (now >= deadline) break;
-    std::this_thread::sleep_for(std::min<Clock::duration>(nap, deadline - now));
-    nap = std::min(2 * nap, std::chrono::milliseconds(50));
-  }
-  kill(pid, SIGKILL);
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return Wait::timed_out;
 }
 
 }  // namespace
@@ -160,10 +129,10 @@ DotRun run_dot(const std::string& dot_path, std::string_view dot_text, std::stri
   pthread_sigmask(SIG_SETMASK, &before, nullptr);
   if (rc != 0) return {std::nullopt, "cannot run `" + dot_path + "`"};
   int status = 0;
-  switch (wait_for(pid, status, timeout_seconds)) {
-    case Wait::exited: break;
-    case Wait::lost: return {std::nullopt, "lost track of `dot`"};
-    case Wait::timed_out:
+  switch (wait_for_child(pid, status, timeout_seconds, pid)) {
+    case ChildWait::exited: break;
+    case ChildWait::lost: return {std::nullopt, "lost track of `dot`"};
+    case ChildWait::timed_out:
       return {std::nullopt, fmt::format("`dot` did not finish within {} s (--dot-timeout) and was stopped, so "
                                         "nothing was written; give a longer limit (0: none), or draw fewer setplays "
                                         "(--setplay NAME)",

@@ -73,44 +73,36 @@ void install() {
   }
 }
 
-}  // namespace
-
-TempFileGuard::TempFileGuard(const std::string& path) {
+// Claims a free slot of `table` for `path` (installing the handlers first);
+// -1 when the path is too long or every slot is taken (best effort).
+template <std::size_t Size>
+int claim(FileSlot (&table)[Size], const std::string& path) {
   install();
-  if (path.size() >= PATH_MAX) return;
-  for (int i = 0; i < static_cast<int>(std::size(g_files)); ++i) {
+  if (path.size() >= PATH_MAX) return -1;
+  for (int i = 0; i < static_cast<int>(Size); ++i) {
     int expected = 0;
     // 2 reserves the slot while the path is copied; the handler skips it.
-    if (g_files[i].state.compare_exchange_strong(expected, 2)) {
-      std::memcpy(g_files[i].path, path.c_str(), path.size() + 1);
-      g_files[i].state.store(1, std::memory_order_release);
-      slot_ = i;
-      return;
+    if (table[i].state.compare_exchange_strong(expected, 2)) {
+      std::memcpy(table[i].path, path.c_str(), path.size() + 1);
+      table[i].state.store(1, std::memory_order_release);
+      return i;
     }
   }
+  return -1;
 }
 
-TempFileGuard::~TempFileGuard() {
-  if (slot_ >= 0) g_files[slot_].state.store(0, std::memory_order_release);
+template <std::size_t Size>
+void release(FileSlot (&table)[Size], int slot) {
+  if (slot >= 0) table[slot].state.store(0, std::memory_order_release);
 }
 
-TempTreeGuard::TempTreeGuard(const std::string& path) {
-  install();
-  if (path.size() >= PATH_MAX) return;
-  for (int i = 0; i < static_cast<int>(std::size(g_trees)); ++i) {
-    int expected = 0;
-    if (g_trees[i].state.compare_exchange_strong(expected, 2)) {
-      std::memcpy(g_trees[i].path, path.c_str(), path.size() + 1);
-      g_trees[i].state.store(1, std::memory_order_release);
-      slot_ = i;
-      return;
-    }
-  }
-}
+}  // namespace
 
-TempTreeGuard::~TempTreeGuard() {
-  if (slot_ >= 0) g_trees[slot_].state.store(0, std::memory_order_release);
-}
+TempFileGuard::TempFileGuard(const std::string& path) : slot_(claim(g_files, path)) {}
+TempFileGuard::~TempFileGuard() { release(g_files, slot_); }
+
+TempTreeGuard::TempTreeGuard(const std::string& path) : slot_(claim(g_trees, path)) {}
+TempTreeGuard::~TempTreeGuard() { release(g_trees, slot_); }
 
 ChildGuard::ChildGuard(pid_t pid) {
   install();

@@ -220,9 +220,10 @@ class Replay {
   // Runs the trail (and, for a lasso, `laps` more rounds of its loop).
   // Returns the first disagreement, or nothing.
   std::optional<std::string> run(int laps, std::ostream& out) {
-    // A lasso's last cycle is cut where the run meets its loop's first state
-    // again: the loop is the whole cycles from loop_start on, before it.
-    const long end = trail_.loop_start && *trail_.loop_start < trail_.last ? trail_.last - 1 : trail_.last;
+    // A cycle is one step of the model, so a lasso closes at the end of a
+    // cycle: the loop is the cycles loop_start..last, and the state after
+    // `last` is the state before loop_start.
+    const long end = trail_.last;
     std::vector<long> order;
     for (long c = 0; c <= end; ++c) order.push_back(c);
     if (trail_.loop_start && *trail_.loop_start <= end) {
@@ -476,9 +477,6 @@ class Replay {
     const runtime::EngineState& s = engines_[r].state();
     if (s.phase != runtime::Phase::running) return false;
     const auto step = static_cast<std::size_t>(s.step);
-    auto tgt = target(s.step, s.pending);
-    const bool decider = s.pending < 0 ? lead_of(step) == r : (tgt && lead_of(*tgt) == r);
-    if (decider) return false;
     const ir::Step& st = sp_.steps[step];
     const int abort = st.abort_time && st.abort_time->value > 0
                           ? static_cast<int>(std::ceil(st.abort_time->value / trail_.tick))

@@ -1,5 +1,6 @@
 #include "verify_spin.hpp"
 
+#include "child_wait.hpp"
 #include "interrupt_cleanup.hpp"
 
 #include <fcntl.h>
@@ -9,13 +10,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
-#include <thread>
 
 extern char** environ;
 
@@ -63,21 +62,11 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   ::setpgid(pid, pid);  // also here: the child may not have run yet
   ChildGuard stop(-pid);  // a signal to verify stops the child's whole group (cc's cc1, as)
   result.started = true;
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   int status = 0;
-  auto pause = std::chrono::milliseconds(2);
-  for (;;) {
-    pid_t done = ::waitpid(pid, &status, WNOHANG);
-    if (done == pid) break;
-    if (done < 0) return result;
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(-pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      result.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(pause);
-    pause = std::min(pause * 2, std::chrono::milliseconds(50));
+  switch (wait_for_child(pid, status, seconds, -pid)) {
+    case ChildWait::exited: break;
+    case ChildWait::lost: return result;
+    case ChildWait::timed_out: result.timed_out = true; break;
   }
   if (!result.timed_out) result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   std::ifstream in(log, std::ios::binary);

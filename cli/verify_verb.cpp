@@ -30,7 +30,18 @@ struct VerifyOptions {
   std::string trail_dir;  // where each violation's trail file goes (empty: none)
 };
 
-constexpr int kAutoTicks = 8;  // the largest time becomes at most this many ticks
+constexpr int kAutoTicks = 8;  // a coarse tick: the largest time becomes at most this many ticks
+// Under loss the exact model (tick 1) is searched in the time limit when the
+// largest time is at most this many time units (Fig. 10's 70: about a million
+// states); a perfect channel keeps even the longest times small.
+constexpr int kExactLargest = 80;
+
+// `--tick auto`: exact whenever it fits, else coarse (whose "holds" is no
+// proof, docs/verification.md "Time").
+int auto_tick(const ir::Setplay& setplay, int loss, int handover) {
+  if (loss == 0 || promela_auto_tick(setplay, handover, kExactLargest) == 1) return 1;
+  return promela_auto_tick(setplay, handover, kAutoTicks);
+}
 
 int loss_level(const std::string& loss) {
   if (loss == "none") return 0;
@@ -40,7 +51,11 @@ int loss_level(const std::string& loss) {
   return -1;
 }
 
-enum class Status { proved, violated, unfinished, failed };
+// `coarse`: pan found no violation in a model with a tick of K > 1 time
+// units. That model is the engine called once every K time units, which is
+// not an over-approximation of the engine called every cycle, so it is never
+// reported as proved (docs/verification.md, "Time").
+enum class Status { proved, coarse, violated, unfinished, failed };
 
 struct Outcome {
   const PromelaProperty* property = nullptr;
@@ -88,7 +103,7 @@ Variant build_variant(const std::string& root, const std::string& name, const st
   return v;
 }
 
-Outcome check(const Variant& v, const PromelaProperty& p, int loss, const VerifyOptions& o,
+Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, const VerifyOptions& o,
               const PromelaLayout& layout, const std::function<std::string(long, long)>& where) {
   Outcome out;
   out.property = &p;
@@ -129,13 +144,17 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, const Verify
     out.reason = fmt::format("search depth {} (--depth)", o.depth);
     return out;
   }
-  out.status = Status::proved;
+  out.status = tick == 1 ? Status::proved : Status::coarse;
+  if (out.status == Status::coarse) {
+    out.reason = fmt::format("no violation with 1 tick = {} time units; not a proof for the engine called every cycle (--tick 1)", tick);
+  }
   return out;
 }
 
 const char* status_name(const Outcome& o) {
   switch (o.status) {
     case Status::proved: return "proved";
+    case Status::coarse: return "holds at tick K";
     case Status::violated: return o.warning ? "violated (warning)" : "violated";
     case Status::unfinished: return "not finished";
     case Status::failed: return "failed";
@@ -174,10 +193,13 @@ void print_json(const std::vector<SetplayResult>& results, const VerifyOptions& 
     for (const Outcome& out : r.outcomes) {
       Json property = {{"name", out.property->name},
                        {"status", out.status == Status::proved       ? "proved"
+                                  : out.status == Status::coarse     ? "holds_at_tick"
                                   : out.status == Status::violated   ? "violated"
                                   : out.status == Status::unfinished ? "not_finished"
                                                                      : "failed"},
-                       {"severity", out.status == Status::proved ? "none" : out.warning ? "warning" : "error"},
+                       {"severity", out.status == Status::proved                            ? "none"
+                                    : out.warning || out.status == Status::coarse ? "warning"
+                                                                                  : "error"},
                        {"states", static_cast<std::int64_t>(out.pan.states)},
                        {"milliseconds", static_cast<std::int64_t>(out.pan.seconds * 1000 + 0.5)},
                        {"memory_mb", static_cast<std::int64_t>(out.pan.memory_mb + 0.5)},
@@ -226,7 +248,7 @@ void print_sarif(const std::vector<SetplayResult>& results) {
                      {"startColumn", static_cast<std::int64_t>(std::stol(r.location.substr(colon + 1)))}};
       Json location = {{"physicalLocation", {{"artifactLocation", {{"uri", r.file}}}, {"region", std::move(region)}}}};
       findings.push_back({{"ruleId", out.property->name},
-                          {"level", out.warning ? "warning" : "error"},
+                          {"level", out.warning || out.status == Status::coarse ? "warning" : "error"},
                           {"message", {{"text", message}}},
                           {"locations", Json::array({std::move(location)})}});
     }
@@ -255,7 +277,7 @@ int run_verify(int argc, char** argv) {
       ("repeat", po::value(&o.repeat)->value_name("R"), "copies of every message (default 2, docs/runtime.md §6.3)")
       ("handover", po::value(&o.handover)->value_name("H"), "ticks an old lead repeats a hand-over (default 10)")
       ("tick", po::value(&o.tick)->value_name("K|auto"),
-       "time units per model tick (default auto: the largest time in at most 8 ticks, every abortTime at least 2; 1 is exact time)")
+       "time units per model tick: 1 is exact and the only one that proves; more is coarser and faster, and says \"holds at tick K\" at best (default auto: 1 when it fits, see docs/verification.md)")
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
       ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
       ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),
@@ -323,7 +345,7 @@ int run_verify(int argc, char** argv) {
     PromelaOptions popts;
     popts.repeat = o.repeat;
     popts.handover = o.handover;
-    popts.tick = fixed_tick > 0 ? fixed_tick : promela_auto_tick(entry.setplay, o.handover, kAutoTicks);
+    popts.tick = fixed_tick > 0 ? fixed_tick : auto_tick(entry.setplay, loss, o.handover);
     const std::string model = model_text(input, entry, popts);
     const PromelaLayout layout = promela_layout(entry.setplay, popts);
     auto where = [&](long s, long t) -> std::string {
@@ -345,7 +367,7 @@ int run_verify(int argc, char** argv) {
     // the run (the model's `uncoop` flag), so it needs no build of its own.
     Variant world = build_variant(root, "world", model, loss, o);
     for (const PromelaProperty& p : promela_properties()) {
-      Outcome out = check(world, p, loss, o, layout, where);
+      Outcome out = check(world, p, loss, popts.tick, o, layout, where);
       if (out.status == Status::violated && !o.trail_dir.empty()) {
         TrailMeta meta{result.file, entry.setplay.name, p.name, o.loss, p.cooperative,
                        popts.tick, layout.repeat, o.handover};
@@ -358,7 +380,9 @@ int run_verify(int argc, char** argv) {
         }
       }
       failed = failed || out.status == Status::failed;
-      violated = violated || (out.status == Status::violated && !out.warning) || out.status == Status::unfinished;
+      // Only a proof passes: a coarse "holds at tick K" is not one.
+      violated = violated || (out.status == Status::violated && !out.warning) || out.status == Status::unfinished ||
+                 out.status == Status::coarse;
       result.outcomes.push_back(std::move(out));
     }
     results.push_back(std::move(result));

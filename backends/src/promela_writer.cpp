@@ -1,11 +1,12 @@
 // The model follows docs/runtime.md section by section; the comments in the
-// generated text name the section and the setplay's line:col. Robots take
-// turns inside one cycle (turn = 0..N-1, then the clock delivers what was
-// said and ticks the timers), so a cycle is one deterministic sequence plus
-// the explicit choices (world, loss): no interleaving to explore. Timers are
-// ages that stop counting at CAP, above every constant they are compared
-// with, so the saturation changes no comparison: the abstraction is exact in
-// time and finite.
+// generated text name the section and the setplay's line:col. A cycle is one
+// atomic step of one process: every robot's turn in :players order, then the
+// clock delivers what was said and ticks the timers, so a cycle is one
+// deterministic sequence plus the explicit choices (world, loss): no
+// interleaving to explore, and one stored state per cycle. Timers are ages
+// that stop counting at the constant they are compared with, so the
+// saturation changes no comparison: the abstraction is exact in time (with
+// tick 1) and finite.
 #include "setplay/backends/promela_writer.hpp"
 
 #include <algorithm>
@@ -200,6 +201,7 @@ class Writer {
     for (std::size_t r = 0; r < m_.robots.size(); ++r) robot(r);
     properties();
     clock();
+    team();
     ltl();
     return std::move(out_);
   }
@@ -277,9 +279,10 @@ class Writer {
     line("byte sa[N]; byte sb[N]; bool said[N];");
     line("/* directive safety: ticks a robot has kept directives its lead has left (0: not stale) */");
     line("byte stale[N];");
-    line("byte turn; bool quiet; bool started;");
+    line("bool quiet; bool started;");
     line("bool split; bool all_finished; bool waits_late; bool stale_kept;  /* the properties' flags */");
     line("bool uncoop;  /* the run has left the cooperative world of `liveness` */");
+    line("bool moved; bool progressed;  /* some robot made progress (§2: t_progress) in this cycle, in the last one */");
     line("hidden short cycle;  /* for the trace only: not part of the state */");
     line(fmt::format("chan inbox[N] = [{}] of {{ byte, byte }};", 2 * n() + 2));
     line("#if LOSS == 3");
@@ -360,7 +363,7 @@ class Writer {
     line("/* §6.2: entering step n; an unconditional finish or abort ends the play at once. */");
     line("inline enter(me, n) {");
     line("  mark_stale(me);");
-    line("  step[me] = n; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0;");
+    line("  step[me] = n; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0; moved = 1;");
     line("  holeft[me] = 0; hoa[me] = 0; hob[me] = 0; horest[me] = 0;");
     line("  printf(\"@e %d %d %d\\n\", cycle, me, n);");
     line("  if");
@@ -392,7 +395,7 @@ class Writer {
               "if :: {} && !(phase[{}] == RUN && step[{}] == {} && pend[{}] == {}) -> stale[me] = 1 :: else fi",
               directed_expr(tr, "me"), st.lead, st.lead, s, st.lead, t);
         }
-        line(fmt::format("  :: c == {} && n == {} -> pend[me] = {}; prog_age[me] = 0; holeft[me] = 0; horest[me] = 0; {};  /* {} ({}) */", s,
+        line(fmt::format("  :: c == {} && n == {} -> pend[me] = {}; prog_age[me] = 0; moved = 1; holeft[me] = 0; horest[me] = 0; {};  /* {} ({}) */", s,
                          tr.target, t, lead_check, tr.text, at(tr.range)));
         line(fmt::format("     printf(\"@e %d %d {} {}\\n\", cycle, me)", s, t));
       }
@@ -425,7 +428,7 @@ class Writer {
     line("inline hear(me, a, b) {");
     line("  if");
     line("  :: a == START -> if");
-    line("     :: phase[me] == IDLE -> phase[me] = RUN; step[me] = 0; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0;");
+    line("     :: phase[me] == IDLE -> phase[me] = RUN; step[me] = 0; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; moved = 1;");
     line("        printf(\"@p %d %d 1 0\\n\", cycle, me)");
     line("     :: else -> skip  /* a duplicate, or a second initiator: the first start wins */");
     line("     fi");
@@ -462,7 +465,7 @@ class Writer {
       switch (tr.kind) {
         case Kind::next:
           if (tr.target == kNone) continue;
-          action = fmt::format("pend[{0}] = {1}; prog_age[{0}] = 0; qstep({0}, {2}, {3})", me, t, s, tr.target);
+          action = fmt::format("pend[{0}] = {1}; prog_age[{0}] = 0; moved = 1; qstep({0}, {2}, {3})", me, t, s, tr.target);
           if (m_.steps[tr.target].lead != me) {
             action += fmt::format("; hoa[{0}] = {1}; hob[{0}] = {2}; holeft[{0}] = H; horest[{0}] = 1", me, s, tr.target);
           }
@@ -502,18 +505,17 @@ class Writer {
 
   void robot(std::size_t me) {
     line(fmt::format("/* {} ({}), robot {} */", m_.robots[me], at(m_.robot_ranges[me]), me));
-    line(fmt::format("active proctype {}() {{", m_.procs[me]));
-    line("  byte a, b;");
-    line("  do");
-    line(fmt::format("  :: atomic {{ turn == {} && !quiet ->", me));
+    line(fmt::format("inline {}() {{", m_.procs[me]));
     line("     /* §1.1: every message heard since the last cycle, in order */");
-    line(fmt::format("     do :: inbox[{0}]?a,b -> hear({0}, a, b) :: empty(inbox[{0}]) -> break od;", me));
-    line("     a = 0; b = 0;");
+    // d_step: what is deterministic runs as one transition of pan (the
+    // world's and the channel's choices stay outside).
+    line(fmt::format("     d_step {{ do :: inbox[{0}]?a,b -> hear({0}, a, b) :: empty(inbox[{0}]) -> break od;", me));
+    line("     a = 0; b = 0 };");
     line("     /* §6.1: at most one protocol event */");
     line("     if");
     if (!m_.steps.empty() && m_.steps[0].lead == me) {
       line(fmt::format("     :: phase[{0}] == IDLE && !started ->  /* §3: step 0's lead starts */", me));
-      line(fmt::format("        started = 1; phase[{0}] = RUN; step[{0}] = 0; qend({0}, START, 0); printf(\"@p %d {0} 1 0\\n\", cycle)", me));
+      line(fmt::format("        started = 1; moved = 1; phase[{0}] = RUN; step[{0}] = 0; qend({0}, START, 0); printf(\"@p %d {0} 1 0\\n\", cycle)", me));
     }
     std::string timer;
     for (std::size_t s = 0; s < m_.steps.size(); ++s) {
@@ -581,6 +583,7 @@ class Writer {
     line("     fi");
     line("     fi;");
     line("     /* §1.3: say one message: the outbox first, then the hand-over repetition */");
+    line("     d_step {");
     line("     if");
     line(fmt::format("     :: o0c[{0}] > 0 -> sa[{0}] = o0a[{0}]; sb[{0}] = o0b[{0}]; said[{0}] = 1; o0c[{0}]--;", me));
     line(fmt::format("        if :: o0c[{0}] == 0 -> shift({0}) :: else -> skip fi", me));
@@ -589,19 +592,14 @@ class Writer {
     line(fmt::format("        if :: !horest[{0}] -> sa[{0}] = hoa[{0}]; sb[{0}] = hob[{0}]; said[{0}] = 1 :: else -> skip fi;", me));
     line(fmt::format("        horest[{0}] = !horest[{0}]", me));
     line("     :: else -> skip");
-    line("     fi;");
-    line(fmt::format("     turn = {} }}", me + 1));
-    line("  :: quiet -> break");
-    line("  od");
+    line("     fi }");
     line("}");
     line("");
   }
 
   void clock() {
     line("/* The clock: delivers what was said this cycle (with the channel's loss), then one tick. */");
-    line("active proctype clock() {");
-    line("  do");
-    line("  :: atomic { turn == N && !quiet ->");
+    line("inline clock() {");
     for (std::size_t s = 0; s < n(); ++s) {
       line(fmt::format("     if :: said[{}] ->", s));
       for (std::size_t r = 0; r < n(); ++r) {
@@ -630,6 +628,7 @@ class Writer {
     }
     line("#endif");
     line("     /* one tick */");
+    line("     d_step {");
     for (std::size_t r = 0; r < n(); ++r) {
       // An age stops at the one constant it is compared with in that step
       // (entry_age: the waitTime, only for the step's lead; prog_age: the
@@ -659,6 +658,7 @@ class Writer {
     }
     line("     /* the properties' flags (docs/verification.md) */");
     for (const std::string& p : properties_) line("     " + p + ";");
+    line("     progressed = moved; moved = 0;");
     line("     printf(\"@t %d\\n\", cycle);  /* the end of a cycle, for the trail file */");
     line("     cycle++;");
     line("     /* nothing can happen any more: nobody in the setplay, nothing left to say or hear */");
@@ -668,20 +668,27 @@ class Writer {
     for (std::size_t r = 0; r < n(); ++r) lates += fmt::format(" && !late[{}]", r);
     line(fmt::format("              {}", lates));
     line("#endif");
-    line("             );");
-    line("     turn = 0 }");
-    line("  :: quiet -> break");
-    line("  od");
+    line("             ) }");
     line("}");
     line("");
   }
 
-  // Is robot r the one who decides in (s, p)? Otherwise it waits for messages.
-  bool decider(std::size_t r, std::size_t s, std::size_t p) const {
-    const StepInfo& st = m_.steps[s];
-    if (p == kNone) return st.lead == r;
-    std::size_t target = st.trans[p].target;
-    return target != kNone && m_.steps[target].lead == r;
+  // The whole cycle is one atomic step of one process: pan stores one state
+  // per cycle instead of one per robot's turn, and there is no interleaving
+  // to explore (the robots' order inside a cycle is fixed, as in the engine's
+  // calling pattern).
+  void team() {
+    line("/* One cycle: every robot's turn in :players order, then the clock. */");
+    line("active proctype team() {");
+    line("  byte a, b;");
+    line("  do");
+    std::string turns;
+    for (std::size_t r = 0; r < n(); ++r) turns += m_.procs[r] + "(); ";
+    line(fmt::format("  :: atomic {{ !quiet -> {}clock() }}", turns));
+    line("  :: quiet -> break");
+    line("  od");
+    line("}");
+    line("");
   }
 
   void properties() {
@@ -692,25 +699,19 @@ class Writer {
       abt_any += fmt::format("{}phase[{}] == ABT", sep, r);
       fin_all += fmt::format("{}phase[{}] == FIN", r == 0 ? "" : " && ", r);
       stale += fmt::format("{}stale[{}] > R + 1", sep, r);
+      // Every robot, the one who decides too: a lead the world never lets
+      // decide, in a step without abortTime, is stuck as much as a follower.
       for (std::size_t s = 0; s < m_.steps.size(); ++s) {
         const StepInfo& st = m_.steps[s];
         int bound = st.abort > 0 ? st.abort : m_.cap - 1;
-        std::vector<std::size_t> states{kNone};
-        for (std::size_t t = 0; t < st.trans.size(); ++t) {
-          if (st.trans[t].kind == Kind::next) states.push_back(t);
-        }
-        for (std::size_t p : states) {
-          if (decider(r, s, p)) continue;
-          late += fmt::format("{}(phase[{}] == RUN && step[{}] == {} && pend[{}] == {} && prog_age[{}] > {})",
-                              late.empty() ? "" : " || ", r, r, s, r, p == kNone ? std::string("NONE") : std::to_string(p), r,
-                              bound);
-        }
+        late += fmt::format("{}(phase[{}] == RUN && step[{}] == {} && prog_age[{}] > {})", late.empty() ? "" : " || ", r, r,
+                            s, r, bound);
       }
     }
     auto wrap = [](const std::string& e) { return e.empty() ? std::string("false") : "(" + e + ")"; };
     properties_ = {fmt::format("split = {} && {}", wrap(fin_any), wrap(abt_any)),
                    fmt::format("all_finished = {}", n() == 0 ? "false" : "(" + fin_all + ")"),
-                   // a robot waiting for messages past its step's abortTime (past CAP - 1 without one)
+                   // a robot in a step past its abortTime since its last progress (past CAP - 1 without one)
                    fmt::format("waits_late = {}", wrap(late)),
                    // a robot that kept directives its lead has left for more than R copies and a tick
                    fmt::format("stale_kept = {}", wrap(stale))};
@@ -720,7 +721,11 @@ class Writer {
   // formulas of a bounded length, and the flags change only at a tick.
   void ltl() {
     line("/* The properties (docs/verification.md); the clock sets the flags every tick. */");
-    line("ltl termination { <> quiet }");
+    // Termination is split in two so that each failure has one name: a run
+    // that goes on for ever with progress in infinitely many cycles (a
+    // livelock) violates `termination`; one where progress stops while a
+    // robot stays violates `bounded_leaving` (that robot waits past its bound).
+    line("ltl termination { <> quiet || <> [] !progressed }");
     line("ltl bounded_leaving { [] !waits_late }");
     line("ltl no_split { [] !split }");
     line("ltl directive_safety { [] !stale_kept }");

@@ -42,9 +42,10 @@ byte hoa[N]; byte hob[N]; byte holeft[N]; bool horest[N];  /* horest: skip the n
 byte sa[N]; byte sb[N]; bool said[N];
 /* directive safety: ticks a robot has kept directives its lead has left (0: not stale) */
 byte stale[N];
-byte turn; bool quiet; bool started;
+bool quiet; bool started;
 bool split; bool all_finished; bool waits_late; bool stale_kept;  /* the properties' flags */
 bool uncoop;  /* the run has left the cooperative world of `liveness` */
+bool moved; bool progressed;  /* some robot made progress (§2: t_progress) in this cycle, in the last one */
 hidden short cycle;  /* for the trace only: not part of the state */
 chan inbox[N] = [8] of { byte, byte };
 #if LOSS == 3
@@ -106,7 +107,7 @@ inline leave(me, outcome) {
 /* §6.2: entering step n; an unconditional finish or abort ends the play at once. */
 inline enter(me, n) {
   mark_stale(me);
-  step[me] = n; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0;
+  step[me] = n; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; stale[me] = 0; moved = 1;
   holeft[me] = 0; hoa[me] = 0; hob[me] = 0; horest[me] = 0;
   printf("@e %d %d %d\n", cycle, me, n);
   if
@@ -117,9 +118,9 @@ inline enter(me, n) {
 /* A receiver learns `c n` (§7.3): the first transition of step c to n becomes pending. */
 inline take(me, c, n) {
   if
-  :: c == 0 && n == 1 -> pend[me] = 0; prog_age[me] = 0; holeft[me] = 0; horest[me] = 0; if :: (me == 0 || me == 1) && !(phase[0] == RUN && step[0] == 0 && pend[0] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 1 (11:9) */
+  :: c == 0 && n == 1 -> pend[me] = 0; prog_age[me] = 0; moved = 1; holeft[me] = 0; horest[me] = 0; if :: (me == 0 || me == 1) && !(phase[0] == RUN && step[0] == 0 && pend[0] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 1 (11:9) */
      printf("@e %d %d 0 0\n", cycle, me)
-  :: c == 1 && n == 2 -> pend[me] = 0; prog_age[me] = 0; holeft[me] = 0; horest[me] = 0; if :: (me == 1 || me == 2) && !(phase[1] == RUN && step[1] == 1 && pend[1] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 2 (22:9) */
+  :: c == 1 && n == 2 -> pend[me] = 0; prog_age[me] = 0; moved = 1; holeft[me] = 0; horest[me] = 0; if :: (me == 1 || me == 2) && !(phase[1] == RUN && step[1] == 1 && pend[1] == 0) -> stale[me] = 1 :: else fi;  /* nextStep 2 (22:9) */
      printf("@e %d %d 1 0\n", cycle, me)
   :: else -> skip
   fi
@@ -129,7 +130,7 @@ inline take(me, c, n) {
 inline hear(me, a, b) {
   if
   :: a == START -> if
-     :: phase[me] == IDLE -> phase[me] = RUN; step[me] = 0; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0;
+     :: phase[me] == IDLE -> phase[me] = RUN; step[me] = 0; pend[me] = NONE; entry_age[me] = 0; prog_age[me] = 0; moved = 1;
         printf("@p %d %d 1 0\n", cycle, me)
      :: else -> skip  /* a duplicate, or a second initiator: the first start wins */
      fi
@@ -146,17 +147,14 @@ inline hear(me, a, b) {
 }
 
 /* cornerP (2:18), robot 0 */
-active proctype robot0_cornerP() {
-  byte a, b;
-  do
-  :: atomic { turn == 0 && !quiet ->
+inline robot0_cornerP() {
      /* §1.1: every message heard since the last cycle, in order */
-     do :: inbox[0]?a,b -> hear(0, a, b) :: empty(inbox[0]) -> break od;
-     a = 0; b = 0;
+     d_step { do :: inbox[0]?a,b -> hear(0, a, b) :: empty(inbox[0]) -> break od;
+     a = 0; b = 0 };
      /* §6.1: at most one protocol event */
      if
      :: phase[0] == IDLE && !started ->  /* §3: step 0's lead starts */
-        started = 1; phase[0] = RUN; step[0] = 0; qend(0, START, 0); printf("@p %d 0 1 0\n", cycle)
+        started = 1; moved = 1; phase[0] = RUN; step[0] = 0; qend(0, START, 0); printf("@p %d 0 1 0\n", cycle)
      :: phase[0] == RUN && ((step[0] == 0 && prog_age[0] >= 70) || (step[0] == 1 && prog_age[0] >= 70) || (step[0] == 2 && prog_age[0] >= 70)) ->  /* §6.1.2: abort timer */
         if :: step[0] == 0 -> leave(0, ABT); qend(0, NEG, NEG) :: else -> leave(0, ABT) fi
      :: else ->
@@ -165,7 +163,7 @@ active proctype robot0_cornerP() {
         if
         :: pend[0] == NONE && entry_age[0] >= 15 ->  /* §6.1.4: waitTime is over */
            if
-           :: true -> printf("@c %d 0 d 0\n", cycle); pend[0] = 0; prog_age[0] = 0; qstep(0, 0, 1); hoa[0] = 0; hob[0] = 1; holeft[0] = H; horest[0] = 1; printf("@e %d 0 0 0\n", cycle)  /* nextStep 1 (11:9) */
+           :: true -> printf("@c %d 0 d 0\n", cycle); pend[0] = 0; prog_age[0] = 0; moved = 1; qstep(0, 0, 1); hoa[0] = 0; hob[0] = 1; holeft[0] = H; horest[0] = 1; printf("@e %d 0 0 0\n", cycle)  /* nextStep 1 (11:9) */
            :: true -> printf("@c %d 0 d 255\n", cycle); uncoop = 1  /* no condition holds */
            fi
         :: else -> skip
@@ -174,6 +172,7 @@ active proctype robot0_cornerP() {
      fi
      fi;
      /* §1.3: say one message: the outbox first, then the hand-over repetition */
+     d_step {
      if
      :: o0c[0] > 0 -> sa[0] = o0a[0]; sb[0] = o0b[0]; said[0] = 1; o0c[0]--;
         if :: o0c[0] == 0 -> shift(0) :: else -> skip fi
@@ -181,20 +180,14 @@ active proctype robot0_cornerP() {
         if :: !horest[0] -> sa[0] = hoa[0]; sb[0] = hob[0]; said[0] = 1 :: else -> skip fi;
         horest[0] = !horest[0]
      :: else -> skip
-     fi;
-     turn = 1 }
-  :: quiet -> break
-  od
+     fi }
 }
 
 /* receiver (2:49), robot 1 */
-active proctype robot1_receiver() {
-  byte a, b;
-  do
-  :: atomic { turn == 1 && !quiet ->
+inline robot1_receiver() {
      /* §1.1: every message heard since the last cycle, in order */
-     do :: inbox[1]?a,b -> hear(1, a, b) :: empty(inbox[1]) -> break od;
-     a = 0; b = 0;
+     d_step { do :: inbox[1]?a,b -> hear(1, a, b) :: empty(inbox[1]) -> break od;
+     a = 0; b = 0 };
      /* §6.1: at most one protocol event */
      if
      :: phase[1] == RUN && ((step[1] == 0 && prog_age[1] >= 70) || (step[1] == 1 && prog_age[1] >= 70) || (step[1] == 2 && prog_age[1] >= 70)) ->  /* §6.1.2: abort timer */
@@ -215,7 +208,7 @@ active proctype robot1_receiver() {
         if
         :: pend[1] == NONE && entry_age[1] >= 5 ->  /* §6.1.4: waitTime is over */
            if
-           :: true -> printf("@c %d 1 d 0\n", cycle); pend[1] = 0; prog_age[1] = 0; qstep(1, 1, 2); hoa[1] = 1; hob[1] = 2; holeft[1] = H; horest[1] = 1; printf("@e %d 1 1 0\n", cycle)  /* nextStep 2 (22:9) */
+           :: true -> printf("@c %d 1 d 0\n", cycle); pend[1] = 0; prog_age[1] = 0; moved = 1; qstep(1, 1, 2); hoa[1] = 1; hob[1] = 2; holeft[1] = H; horest[1] = 1; printf("@e %d 1 1 0\n", cycle)  /* nextStep 2 (22:9) */
            :: true -> printf("@c %d 1 d 255\n", cycle); uncoop = 1  /* no condition holds */
            fi
         :: else -> skip
@@ -224,6 +217,7 @@ active proctype robot1_receiver() {
      fi
      fi;
      /* §1.3: say one message: the outbox first, then the hand-over repetition */
+     d_step {
      if
      :: o0c[1] > 0 -> sa[1] = o0a[1]; sb[1] = o0b[1]; said[1] = 1; o0c[1]--;
         if :: o0c[1] == 0 -> shift(1) :: else -> skip fi
@@ -231,20 +225,14 @@ active proctype robot1_receiver() {
         if :: !horest[1] -> sa[1] = hoa[1]; sb[1] = hob[1]; said[1] = 1 :: else -> skip fi;
         horest[1] = !horest[1]
      :: else -> skip
-     fi;
-     turn = 2 }
-  :: quiet -> break
-  od
+     fi }
 }
 
 /* shooter (3:5), robot 2 */
-active proctype robot2_shooter() {
-  byte a, b;
-  do
-  :: atomic { turn == 2 && !quiet ->
+inline robot2_shooter() {
      /* §1.1: every message heard since the last cycle, in order */
-     do :: inbox[2]?a,b -> hear(2, a, b) :: empty(inbox[2]) -> break od;
-     a = 0; b = 0;
+     d_step { do :: inbox[2]?a,b -> hear(2, a, b) :: empty(inbox[2]) -> break od;
+     a = 0; b = 0 };
      /* §6.1: at most one protocol event */
      if
      :: phase[2] == RUN && ((step[2] == 0 && prog_age[2] >= 70) || (step[2] == 1 && prog_age[2] >= 70) || (step[2] == 2 && prog_age[2] >= 70)) ->  /* §6.1.2: abort timer */
@@ -274,6 +262,7 @@ active proctype robot2_shooter() {
      fi
      fi;
      /* §1.3: say one message: the outbox first, then the hand-over repetition */
+     d_step {
      if
      :: o0c[2] > 0 -> sa[2] = o0a[2]; sb[2] = o0b[2]; said[2] = 1; o0c[2]--;
         if :: o0c[2] == 0 -> shift(2) :: else -> skip fi
@@ -281,16 +270,11 @@ active proctype robot2_shooter() {
         if :: !horest[2] -> sa[2] = hoa[2]; sb[2] = hob[2]; said[2] = 1 :: else -> skip fi;
         horest[2] = !horest[2]
      :: else -> skip
-     fi;
-     turn = 3 }
-  :: quiet -> break
-  od
+     fi }
 }
 
 /* The clock: delivers what was said this cycle (with the channel's loss), then one tick. */
-active proctype clock() {
-  do
-  :: atomic { turn == N && !quiet ->
+inline clock() {
      if :: said[0] ->
         if
         :: inbox[1]!sa[0],sb[0]; printf("@m %d 0 1 %d %d 0\n", cycle, sa[0], sb[0])
@@ -361,6 +345,7 @@ active proctype clock() {
      late[2] = nlate[2]; la[2] = na[2]; lb[2] = nb[2]; nlate[2] = 0; na[2] = 0; nb[2] = 0;
 #endif
      /* one tick */
+     d_step {
      if :: phase[0] == RUN ->
         if
         :: step[0] == 0 -> if :: entry_age[0] < 15 -> entry_age[0]++ :: else -> skip fi; if :: prog_age[0] < 70 -> prog_age[0]++ :: else -> skip fi
@@ -397,8 +382,9 @@ active proctype clock() {
      /* the properties' flags (docs/verification.md) */
      split = (phase[0] == FIN || phase[1] == FIN || phase[2] == FIN) && (phase[0] == ABT || phase[1] == ABT || phase[2] == ABT);
      all_finished = (phase[0] == FIN && phase[1] == FIN && phase[2] == FIN);
-     waits_late = ((phase[0] == RUN && step[0] == 0 && pend[0] == 0 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 1 && pend[0] == NONE && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 1 && pend[0] == 0 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 2 && pend[0] == NONE && prog_age[0] > 70) || (phase[1] == RUN && step[1] == 0 && pend[1] == NONE && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 1 && pend[1] == 0 && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 2 && pend[1] == NONE && prog_age[1] > 70) || (phase[2] == RUN && step[2] == 0 && pend[2] == NONE && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 0 && pend[2] == 0 && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 1 && pend[2] == NONE && prog_age[2] > 70));
+     waits_late = ((phase[0] == RUN && step[0] == 0 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 1 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 2 && prog_age[0] > 70) || (phase[1] == RUN && step[1] == 0 && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 1 && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 2 && prog_age[1] > 70) || (phase[2] == RUN && step[2] == 0 && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 1 && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 2 && prog_age[2] > 70));
      stale_kept = (stale[0] > R + 1 || stale[1] > R + 1 || stale[2] > R + 1);
+     progressed = moved; moved = 0;
      printf("@t %d\n", cycle);  /* the end of a cycle, for the trail file */
      cycle++;
      /* nothing can happen any more: nobody in the setplay, nothing left to say or hear */
@@ -406,14 +392,20 @@ active proctype clock() {
 #if LOSS == 3
                && !late[0] && !late[1] && !late[2]
 #endif
-             );
-     turn = 0 }
+             ) }
+}
+
+/* One cycle: every robot's turn in :players order, then the clock. */
+active proctype team() {
+  byte a, b;
+  do
+  :: atomic { !quiet -> robot0_cornerP(); robot1_receiver(); robot2_shooter(); clock() }
   :: quiet -> break
   od
 }
 
 /* The properties (docs/verification.md); the clock sets the flags every tick. */
-ltl termination { <> quiet }
+ltl termination { <> quiet || <> [] !progressed }
 ltl bounded_leaving { [] !waits_late }
 ltl no_split { [] !split }
 ltl directive_safety { [] !stale_kept }

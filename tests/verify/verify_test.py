@@ -29,10 +29,10 @@ PROPERTIES = ["termination", "bounded_leaving", "no_split", "directive_safety", 
 # playbook: (loss, {property: status}); every property not listed is proved.
 FAULTS = {
     # the receiver never hears `0 1`: both wait for ever in step 0, which has
-    # no abortTime; the receiver is a robot waiting for messages there. When the
+    # no abortTime, with no progress (bounded_leaving; termination is the other
+    # way not to end, a run with progress for ever, and it holds). When the
     # hand-over is heard, a lost finish splits the team, as in every play under loss.
-    "handover_unheard.setplay": ("drop", {"termination": "violated", "bounded_leaving": "violated",
-                                          "no_split": "violated"}),
+    "handover_unheard.setplay": ("drop", {"bounded_leaving": "violated", "no_split": "violated"}),
     # a perfect channel: the cycle alone keeps the play running.
     "cycle_no_abort_time.setplay": ("none", {"termination": "violated"}),
     # the finish is lost on its way to the support robot, which aborts.
@@ -192,6 +192,33 @@ def replay_refuses_other_versions(tool, work):
     return []
 
 
+def no_false_proved(tool):
+    """cornerNearPost with a perfect channel splits only when the engine is
+    called every cycle: the second copy of `1 2` delays the old lead's `-1 -1`
+    by one cycle. A model with a coarser tick misses that run, so it must not
+    say "proved" (it once did, at --tick 3); the exact model finds the split
+    and the engine replays it."""
+    failures = []
+    corner = EXAMPLES / "corner-near-post.setplay"
+    with tempfile.TemporaryDirectory() as trails:
+        for tick, want in (("3", "holds_at_tick"), ("1", "violated")):
+            r = run([tool, "verify", "--loss", "none", "--tick", tick, "--format", "json", "--trail-dir", trails, corner])
+            # a coarse "holds" is not a proof, so it cannot pass (exit 1)
+            if r.returncode not in ((1,) if tick != "1" else (0, 1)):
+                failures.append(f"cornerNearPost --tick {tick}: exit {r.returncode}\n{r.stderr}")
+                continue
+            (setplay,) = json.loads(r.stdout)["setplays"]
+            got = {p["name"]: p for p in setplay["properties"]}
+            if got["no_split"]["status"] != want:
+                failures.append(f"cornerNearPost --tick {tick}: no_split is {got['no_split']['status']}, expected {want}")
+            proved = [p["name"] for p in setplay["properties"] if p["status"] == "proved"]
+            if tick != "1" and proved:
+                failures.append(f"cornerNearPost --tick {tick}: {proved} reported proved by a coarse model")
+            if tick == "1":
+                failures += replay(tool, corner, {"no_split": got["no_split"]})
+    return failures
+
+
 def killed_leaves_nothing(tool):
     """SIGTERM while pan.c compiles: the temporary directory goes with verify."""
     import os
@@ -240,6 +267,7 @@ def cli(tool):
     if r.returncode != 2 or "spin" not in r.stderr:
         failures.append(f"verify without spin: exit {r.returncode}, {r.stderr!r}")
     failures += killed_leaves_nothing(tool)
+    failures += no_false_proved(tool)
     return failures
 
 
