@@ -1,5 +1,6 @@
 #include "verify_trace.hpp"
 
+#include <cctype>
 #include <map>
 #include <sstream>
 
@@ -30,25 +31,42 @@ std::string message_text(long a, long b, const PromelaLayout& layout) {
   return step_id(layout, a) + " " + (b == kNeg ? std::string("-1") : step_id(layout, b));
 }
 
-std::vector<TraceEvent> parse_trail(const std::string& spin_output, const PromelaLayout& layout,
-                                    const std::function<std::string(long, long)>& where) {
-  std::vector<TraceEvent> events;
+std::vector<SpinLine> parse_spin_lines(const std::string& spin_output) {
+  std::vector<SpinLine> out;
   std::istringstream lines(spin_output);
   std::string line;
   bool loop_next = false;
-  // One `says` event per (cycle, sender, message): receivers are collected.
-  std::map<std::tuple<long, long, long, long>, std::size_t> said;
   while (std::getline(lines, line)) {
     if (line.find("START OF CYCLE") != std::string::npos) {
       loop_next = true;
       continue;
     }
     std::istringstream in(line);
-    std::string tag;
-    in >> tag;
-    std::vector<long> v;
-    long x = 0;
-    while (in >> x) v.push_back(x);
+    SpinLine l;
+    in >> l.tag;
+    if (l.tag.size() != 2 || l.tag[0] != '@') continue;
+    std::string f;
+    while (in >> f) {
+      l.fields.push_back(f);
+      l.values.push_back(std::isdigit(static_cast<unsigned char>(f[0])) ? std::stol(f) : -1);
+    }
+    l.loop_start = loop_next;
+    loop_next = false;
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+std::vector<TraceEvent> parse_trail(const std::string& spin_output, const PromelaLayout& layout,
+                                    const std::function<std::string(long, long)>& where) {
+  std::vector<TraceEvent> events;
+  bool loop_next = false;
+  // One `says` event per (cycle, sender, message): receivers are collected.
+  std::map<std::tuple<long, long, long, long>, std::size_t> said;
+  for (const SpinLine& line : parse_spin_lines(spin_output)) {
+    loop_next = loop_next || line.loop_start;
+    const std::string& tag = line.tag;
+    const std::vector<long>& v = line.values;
     TraceEvent e;
     if (tag == "@m" && v.size() == 6) {
       const char* status[] = {"heard", "lost", "heard twice", "delayed", "heard late"};

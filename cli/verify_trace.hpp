@@ -20,6 +20,16 @@ struct TraceEvent {
   bool loop_start = false;  // the cycle of a lasso starts here
 };
 
+// One printf line of the model (`@m`, `@e`, `@p`, `@c`, `@t`) in `spin -t`'s
+// output: the one parse that the trace and the trail file both read.
+struct SpinLine {
+  std::string tag;                  // "@m", ...
+  std::vector<std::string> fields;  // after the tag, as written
+  std::vector<long> values;         // the fields as numbers (-1: not a number)
+  bool loop_start = false;          // the first line after pan's START OF CYCLE mark
+};
+std::vector<SpinLine> parse_spin_lines(const std::string& spin_output);
+
 // `where(step index, transition index or -1)`: the source location to quote.
 std::vector<TraceEvent> parse_trail(const std::string& spin_output, const PromelaLayout& layout,
                                     const std::function<std::string(long, long)>& where);

@@ -32,39 +32,22 @@ std::int64_t step_id(const PromelaLayout& layout, long s) {
 Json trail_document(const std::string& spin_output, const TrailMeta& meta, const PromelaLayout& layout) {
   Json cycles = Json::array();
   std::map<long, std::size_t> index;
-  std::istringstream lines(spin_output);
-  std::string line;
-  bool loop_next = false;
   Json loop_start = nullptr;
   long last = 0;
-  while (std::getline(lines, line)) {
-    if (line.find("START OF CYCLE") != std::string::npos) {
-      loop_next = true;
-      continue;
-    }
-    std::istringstream in(line);
-    std::string tag;
-    in >> tag;
+  for (const SpinLine& line : parse_spin_lines(spin_output)) {
+    const std::string& tag = line.tag;
+    const std::vector<std::string>& fields = line.fields;
+    const std::vector<long>& v = line.values;
     if (tag == "@t") {
-      long cycle = -1;
-      if (!(in >> cycle)) continue;
-      last = std::max(last, cycle);
-      if (loop_next) loop_start = cycle;
-      loop_next = false;
+      if (v.empty() || v[0] < 0) continue;
+      last = std::max(last, v[0]);
+      if (line.loop_start) loop_start = v[0];
       continue;
     }
     if (tag != "@m" && tag != "@e" && tag != "@p" && tag != "@c") continue;
-    std::vector<std::string> fields;
-    std::string f;
-    while (in >> f) fields.push_back(f);
-    std::vector<long> v;
-    for (const std::string& x : fields) v.push_back(std::isdigit(static_cast<unsigned char>(x[0])) ? std::stol(x) : -1);
     if (v.size() < 3) continue;
     const long cycle = v[0];
-    if (loop_next) {
-      loop_start = cycle;
-      loop_next = false;
-    }
+    if (line.loop_start) loop_start = cycle;
     last = std::max(last, cycle);
     Json& c = cycle_entry(cycles, index, cycle);
     if (tag == "@m" && v.size() == 6 && v[5] >= 0 && v[5] <= 4) {
