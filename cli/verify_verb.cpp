@@ -95,8 +95,10 @@ Variant build_variant(const std::string& root, const std::string& name, const st
   // clang compiles pan.c about twice as fast as gcc (pan.m is tens of
   // thousands of lines). -O1 costs a few seconds more than -O0 to compile
   // and makes pan about twice as fast, which decides the large models.
+  // With a perfect channel pan runs for milliseconds and the compilation is
+  // the whole cost: -O0 then.
   const char* compiler = find_program("clang") ? "clang" : "cc";
-  std::vector<std::string> cc{compiler, "-O1", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
+  std::vector<std::string> cc{compiler, loss == 0 ? "-O0" : "-O1", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
                               "-o", "pan", "pan.c"};
   ProcessResult compiled = run_process(cc, v.dir, 4 * o.time_limit);
   if (compiled.exit_code != 0) v.error = "cc could not compile pan.c:\n" + compiled.output;

@@ -30,15 +30,16 @@ PROPERTIES = ["termination", "bounded_leaving", "no_split", "directive_safety", 
 FAULTS = {
     # the receiver never hears `0 1`: both wait for ever in step 0, which has
     # no abortTime, with no progress (bounded_leaving; termination is the other
-    # way not to end, a run with progress for ever, and it holds). When the
-    # hand-over is heard, a lost finish splits the team, as in every play under loss.
-    "handover_unheard.setplay": ("drop", {"bounded_leaving": "violated", "no_split": "violated"}),
+    # way not to end, a run with progress for ever, and it holds). No step has
+    # an abortTime, so nobody aborts and the team cannot split.
+    "handover_unheard.setplay": ("drop", {"bounded_leaving": "violated"}),
     # a perfect channel: the cycle alone keeps the play running.
     "cycle_no_abort_time.setplay": ("none", {"termination": "violated"}),
     # the finish is lost on its way to the support robot, which aborts.
     "finish_only_lead.setplay": ("drop", {"no_split": "violated"}),
-    # the receiver keeps intercepting after the passer aborted (or moved on);
-    # a lost finish also splits the team, as in every play under loss.
+    # the receiver keeps intercepting after the passer aborted (or moved on).
+    # The no_split warning is the channel's, not the playbook's: under drop it
+    # cannot be avoided here (docs/verification.md, "An example that violates each").
     "abortcond_non_lead.setplay": ("drop", {"directive_safety": "violated", "no_split": "violated"}),
     # the paper's Fig. 10 (examples/): sound with a perfect channel; under
     # loss a lost end message splits the team, and a robot that misses the
