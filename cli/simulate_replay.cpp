@@ -457,7 +457,7 @@ class Replay {
     if (first_flag_) return;
     const std::string& p = trail_.property;
     for (std::size_t r = 0; r < n_; ++r) {
-      if (stale_[r] > 0 && stale_[r] <= trail_.repeat + 1) ++stale_[r];
+      if (stale_[r] > 0 && stale_[r] <= rules_.stale_window()) ++stale_[r];
     }
     bool fin = false, abt = false;
     for (std::size_t r = 0; r < n_; ++r) {
@@ -466,7 +466,7 @@ class Replay {
     }
     if (p == "no_split" && fin && abt) first_flag_ = {c, "one robot finished, another aborted"};
     for (std::size_t r = 0; r < n_ && !first_flag_; ++r) {
-      if (p == "directive_safety" && stale_[r] > trail_.repeat + 1) {
+      if (p == "directive_safety" && stale_[r] > rules_.stale_window()) {
         first_flag_ = {c, trail_.robots[r] + " keeps a directive its lead has left"};
       }
       if (p == "bounded_leaving" && late(r, c)) first_flag_ = {c, trail_.robots[r] + " waits past its bound"};
@@ -477,16 +477,15 @@ class Replay {
     const runtime::EngineState& s = engines_[r].state();
     if (s.phase != runtime::Phase::running) return false;
     const auto step = static_cast<std::size_t>(s.step);
+    // the model's own rules (backends/promela_writer), on the engine's clock
     const ir::Step& st = sp_.steps[step];
-    const int abort = st.abort_time && st.abort_time->value > 0
-                          ? static_cast<int>(std::ceil(st.abort_time->value / trail_.tick))
-                          : 0;
-    const int bound = abort > 0 ? abort : trail_.cap - 1;
-    const long age = std::min<long>(c + 1 - std::lround(s.t_progress / trail_.tick), abort > 0 ? abort : trail_.cap);
+    const long age = std::min<long>(c + 1 - std::lround(s.t_progress / trail_.tick), rules_.age_cap(st));
+    const int bound = rules_.stuck_bound(st);
     return age > bound;
   }
 
   const Trail& trail_;
+  PromelaTimeRules rules_{trail_.tick, trail_.repeat, trail_.cap};
   ir::Setplay sp_;
   std::size_t n_;
   std::vector<int> jerseys_;

@@ -96,6 +96,7 @@ struct Model {
   std::vector<StepInfo> steps;
   Truth abort_cond = Truth::no;
   int cap = 0;
+  PromelaTimeRules rules;
 };
 
 std::optional<std::size_t> resolve(const ir::Setplay& sp, const ir::PlayerRef& ref) {
@@ -186,6 +187,7 @@ Model build(const ir::Setplay& sp, const PromelaOptions& options) {
   }
   m.abort_cond = sp.abort_condition ? truth(*sp.abort_condition) : Truth::no;
   m.cap = largest + 2;
+  m.rules = PromelaTimeRules{options.tick, repeat_ticks(options), m.cap};
   return m;
 }
 
@@ -638,7 +640,7 @@ class Writer {
       for (std::size_t s = 0; s < m_.steps.size(); ++s) {
         const StepInfo& st = m_.steps[s];
         int wait = st.lead == r ? st.wait : 0;
-        int abort = st.abort > 0 ? st.abort : m_.cap;
+        int abort = m_.rules.age_cap(sp_.steps[s]);
         std::string body;
         if (wait > 0) body += fmt::format("if :: entry_age[{0}] < {1} -> entry_age[{0}]++ :: else -> skip fi; ", r, wait);
         body += fmt::format("if :: prog_age[{0}] < {1} -> prog_age[{0}]++ :: else -> skip fi", r, abort);
@@ -649,7 +651,8 @@ class Writer {
       line("     :: else -> skip");
       line("     fi;");
       line(fmt::format("     if :: holeft[{0}] > 0 -> holeft[{0}]-- ; if :: holeft[{0}] == 0 -> hoa[{0}] = 0; hob[{0}] = 0; horest[{0}] = 0 :: else -> skip fi :: else -> skip fi;", r));
-      line(fmt::format("     if :: stale[{0}] > 0 && stale[{0}] <= R + 1 -> stale[{0}]++ :: else -> skip fi;", r));
+      line(fmt::format("     if :: stale[{0}] > 0 && stale[{0}] <= {1} -> stale[{0}]++ :: else -> skip fi;", r,
+                       m_.rules.stale_window()));
     }
     std::string idle, silent;
     for (std::size_t r = 0; r < n(); ++r) {
@@ -698,12 +701,11 @@ class Writer {
       fin_any += fmt::format("{}phase[{}] == FIN", sep, r);
       abt_any += fmt::format("{}phase[{}] == ABT", sep, r);
       fin_all += fmt::format("{}phase[{}] == FIN", r == 0 ? "" : " && ", r);
-      stale += fmt::format("{}stale[{}] > R + 1", sep, r);
+      stale += fmt::format("{}stale[{}] > {}", sep, r, m_.rules.stale_window());
       // Every robot, the one who decides too: a lead the world never lets
       // decide, in a step without abortTime, is stuck as much as a follower.
       for (std::size_t s = 0; s < m_.steps.size(); ++s) {
-        const StepInfo& st = m_.steps[s];
-        int bound = st.abort > 0 ? st.abort : m_.cap - 1;
+        int bound = m_.rules.stuck_bound(sp_.steps[s]);
         late += fmt::format("{}(phase[{}] == RUN && step[{}] == {} && prog_age[{}] > {})", late.empty() ? "" : " || ", r, r,
                             s, r, bound);
       }
@@ -743,6 +745,22 @@ class Writer {
 };
 
 }  // namespace
+
+int PromelaTimeRules::ticks(const std::optional<ir::Number>& time) const { return setplay::ticks(time, tick); }
+
+int PromelaTimeRules::stuck_bound(const ir::Step& step) const {
+  const int abort = ticks(step.abort_time);
+  return abort > 0 ? abort : cap - 1;
+}
+
+int PromelaTimeRules::age_cap(const ir::Step& step) const {
+  const int abort = ticks(step.abort_time);
+  return abort > 0 ? abort : cap;
+}
+
+PromelaTimeRules promela_time_rules(const ir::Setplay& setplay, const PromelaOptions& options) {
+  return build(setplay, options).rules;
+}
 
 const std::vector<PromelaProperty>& promela_properties() {
   static const std::vector<PromelaProperty> properties{

@@ -356,7 +356,7 @@ inline clock() {
      :: else -> skip
      fi;
      if :: holeft[0] > 0 -> holeft[0]-- ; if :: holeft[0] == 0 -> hoa[0] = 0; hob[0] = 0; horest[0] = 0 :: else -> skip fi :: else -> skip fi;
-     if :: stale[0] > 0 && stale[0] <= R + 1 -> stale[0]++ :: else -> skip fi;
+     if :: stale[0] > 0 && stale[0] <= 3 -> stale[0]++ :: else -> skip fi;
      if :: phase[1] == RUN ->
         if
         :: step[1] == 0 -> if :: prog_age[1] < 70 -> prog_age[1]++ :: else -> skip fi
@@ -367,7 +367,7 @@ inline clock() {
      :: else -> skip
      fi;
      if :: holeft[1] > 0 -> holeft[1]-- ; if :: holeft[1] == 0 -> hoa[1] = 0; hob[1] = 0; horest[1] = 0 :: else -> skip fi :: else -> skip fi;
-     if :: stale[1] > 0 && stale[1] <= R + 1 -> stale[1]++ :: else -> skip fi;
+     if :: stale[1] > 0 && stale[1] <= 3 -> stale[1]++ :: else -> skip fi;
      if :: phase[2] == RUN ->
         if
         :: step[2] == 0 -> if :: prog_age[2] < 70 -> prog_age[2]++ :: else -> skip fi
@@ -378,12 +378,12 @@ inline clock() {
      :: else -> skip
      fi;
      if :: holeft[2] > 0 -> holeft[2]-- ; if :: holeft[2] == 0 -> hoa[2] = 0; hob[2] = 0; horest[2] = 0 :: else -> skip fi :: else -> skip fi;
-     if :: stale[2] > 0 && stale[2] <= R + 1 -> stale[2]++ :: else -> skip fi;
+     if :: stale[2] > 0 && stale[2] <= 3 -> stale[2]++ :: else -> skip fi;
      /* the properties' flags (docs/verification.md) */
      split = (phase[0] == FIN || phase[1] == FIN || phase[2] == FIN) && (phase[0] == ABT || phase[1] == ABT || phase[2] == ABT);
      all_finished = (phase[0] == FIN && phase[1] == FIN && phase[2] == FIN);
      waits_late = ((phase[0] == RUN && step[0] == 0 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 1 && prog_age[0] > 70) || (phase[0] == RUN && step[0] == 2 && prog_age[0] > 70) || (phase[1] == RUN && step[1] == 0 && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 1 && prog_age[1] > 70) || (phase[1] == RUN && step[1] == 2 && prog_age[1] > 70) || (phase[2] == RUN && step[2] == 0 && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 1 && prog_age[2] > 70) || (phase[2] == RUN && step[2] == 2 && prog_age[2] > 70));
-     stale_kept = (stale[0] > R + 1 || stale[1] > R + 1 || stale[2] > R + 1);
+     stale_kept = (stale[0] > 3 || stale[1] > 3 || stale[2] > 3);
      progressed = moved; moved = 0;
      printf("@t %d\n", cycle);  /* the end of a cycle, for the trail file */
      cycle++;

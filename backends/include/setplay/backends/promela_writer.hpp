@@ -39,6 +39,26 @@ struct PromelaLayout {
   int repeat = 0;                         // R of the model: ticks a message is said
 };
 
+// The model's time rules, stated once: the writer emits them, and
+// `simulate --replay` applies the same ones to the engine's run.
+struct PromelaTimeRules {
+  int tick = 1;    // time units a tick
+  int repeat = 1;  // R: ticks a message is said
+  int cap = 0;     // CAP: where an age of a step without abortTime stops
+  // A time in ticks, rounded up (the engine's `now - t >= T` with now a
+  // multiple of the tick); 0 for none or not positive.
+  int ticks(const std::optional<ir::Number>& time) const;
+  // directive_safety: ticks a robot may keep a directive its lead has left
+  // (the R copies of the message that tells it, and one tick on the way).
+  int stale_window() const { return repeat + 1; }
+  // bounded_leaving: ticks without progress after which a robot in `step` is
+  // stuck: its abortTime, or CAP - 1 in a step without one.
+  int stuck_bound(const ir::Step& step) const;
+  // Where an age in `step` stops counting: its abortTime, or CAP.
+  int age_cap(const ir::Step& step) const;
+};
+PromelaTimeRules promela_time_rules(const ir::Setplay& setplay, const PromelaOptions& options);
+
 // The properties the model states as `ltl` formulas, in report order.
 struct PromelaProperty {
   const char* name;     // the ltl formula's name
