@@ -119,7 +119,9 @@ def models(tool, generator, count, update):
 
 
 def verify(tool, path, loss, trails):
-    r = run([tool, "verify", "--loss", loss, "--format", "json", "--trail-dir", trails, path])
+    # The verdicts are what is checked, not the speed: a loaded machine must
+    # not turn Fig. 10's exact search under drop (1.2 M states) into "not finished".
+    r = run([tool, "verify", "--loss", loss, "--format", "json", "--time-limit", "900", "--trail-dir", trails, path])
     if r.returncode not in (0, 1):
         raise SystemExit(f"{path}: verify exited {r.returncode}:\n{r.stderr}{r.stdout}")
     report = json.loads(r.stdout)
