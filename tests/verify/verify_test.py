@@ -257,7 +257,7 @@ def cli(tool):
     r = run([tool, "verify", "--loss", "none", fig10])
     if r.returncode != 0 or "termination" not in r.stdout or "proved" not in r.stdout:
         failures.append(f"verify text: exit {r.returncode}\n{r.stdout}{r.stderr}")
-    r = run([tool, "verify", "--loss", "drop", "--format", "sarif", fig10])
+    r = run([tool, "verify", "--loss", "drop", "--format", "sarif", "--time-limit", "900", fig10])
     sarif = json.loads(r.stdout)
     levels = sorted(res["level"] for res in sarif["runs"][0]["results"])
     if levels != ["error", "warning"]:
