@@ -35,23 +35,13 @@ std::string_view article_name(ir::ParamType t) {
   return "a value";
 }
 
-std::string_view slot_name(ParamSlot s) {
-  switch (s) {
-    case ParamSlot::integer: return "an integer";
-    case ParamSlot::decimal: return "a decimal";
-    case ParamSlot::point: return "a point";
-    case ParamSlot::region: return "a region";
-  }
-  return "a value";
-}
-
 // Integers may stand for decimals; points for regions (a point is a region).
-bool fits(ir::ParamType type, ParamSlot slot) {
+bool fits(ir::ParamType type, ir::ParamType slot) {
   switch (slot) {
-    case ParamSlot::integer: return type == ir::ParamType::integer;
-    case ParamSlot::decimal: return type == ir::ParamType::decimal || type == ir::ParamType::integer;
-    case ParamSlot::point: return type == ir::ParamType::point;
-    case ParamSlot::region: return type == ir::ParamType::region || type == ir::ParamType::point;
+    case ir::ParamType::integer: return type == ir::ParamType::integer;
+    case ir::ParamType::decimal: return type == ir::ParamType::decimal || type == ir::ParamType::integer;
+    case ir::ParamType::point: return type == ir::ParamType::point;
+    case ir::ParamType::region: return type == ir::ParamType::region || type == ir::ParamType::point;
   }
   return false;
 }
@@ -88,11 +78,11 @@ class Resolver : public Walker {
     cx_.report(std::move(d));
   }
 
-  void on_param(const ir::ParamRef& ref, ParamSlot slot) override {
+  void on_param(const ir::ParamRef& ref, ir::ParamType slot) override {
     auto it = params_.find(ref.name);
     if (it == params_.end()) {
       auto d = diag::undeclared_parameter(cx_.at(ref.range), ref.name);
-      if (slot == ParamSlot::region && !ref.written_type && geometry::is_named_region(ref.name)) {
+      if (slot == ir::ParamType::region && !ref.written_type && geometry::is_named_region(ref.name)) {
         // A bare name is a parameter; a named region needs `regNamed`.
         d.message += fmt::format("; for the named region write `(regNamed :name {})`", ref.name);
         d.fix(cx_.at(ref.range), fmt::format("(regNamed :name {})", ref.name));
@@ -110,7 +100,7 @@ class Resolver : public Walker {
                      .note(cx_.at(it->second.range), "declared here"));
     } else if (!fits(it->second.type, slot)) {
       cx_.report(diag::parameter_type_mismatch(cx_.at(ref.range), ref.name, article_name(it->second.type),
-                                               slot_name(slot))
+                                               article_name(slot))
                      .note(cx_.at(it->second.range), "declared here"));
     }
   }

@@ -33,7 +33,7 @@ class Step0Condition : public Walker {
       cx_.report(diag::step0_condition_binds(cx_.at(r->range), "role", r->name));
     }
   }
-  void on_param(const ir::ParamRef& ref, ParamSlot) override {
+  void on_param(const ir::ParamRef& ref, ir::ParamType) override {
     if (here()) cx_.report(diag::step0_condition_binds(cx_.at(ref.range), "parameter", ref.name));
   }
   const Context& cx_;

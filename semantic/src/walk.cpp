@@ -1,5 +1,7 @@
 #include "walk.hpp"
 
+#include <type_traits>
+
 #include <algorithm>
 
 namespace setplay::sema {
@@ -9,11 +11,11 @@ void Walker::players(const ir::PlayerList& list, PlayerUse use) {
 }
 
 void Walker::decimal(const ir::DecimalValue& value) {
-  if (const auto* ref = ir::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ParamSlot::decimal);
+  if (const auto* ref = ir::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ir::ParamType::decimal);
 }
 
 void Walker::integer(const ir::IntegerValue& value) {
-  if (const auto* ref = ir::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ParamSlot::integer);
+  if (const auto* ref = ir::get_if<ir::ParamRef>(&value.value)) on_param(*ref, ir::ParamType::integer);
 }
 
 void Walker::point(const ir::Point& p) {
@@ -33,7 +35,7 @@ void Walker::point(const ir::Point& p) {
                         point(*s.lhs);
                         point(*s.rhs);
                       },
-                      [&](const ir::ParamRef& ref) { on_param(ref, ParamSlot::point); }},
+                      [&](const ir::ParamRef& ref) { on_param(ref, ir::ParamType::point); }},
              p.value);
 }
 
@@ -53,14 +55,14 @@ void Walker::region(const ir::Region& r) {
                       [&](const ir::Rec& t) {
                         for (const auto& p : t.points) point(p);
                       },
-                      [&](const ir::ParamRef& ref) { on_param(ref, ParamSlot::region); }},
+                      [&](const ir::ParamRef& ref) { on_param(ref, ir::ParamType::region); }},
              r.value);
 }
 
 void Walker::condition(const ir::Condition& c) {
   on_condition(c);
   auto who = [&](const ir::PlayerList& l) { players(l, PlayerUse::condition); };
-  ir::visit(Overload{[](const ir::CondTrue&) {}, [](const ir::CondFalse&) {},
+  ir::visit(Overload{[](const auto& x) requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {},  // true, false
                       [&](const ir::CondAnd& x) {
                         for (const auto& o : x.operands) condition(o);
                       },
@@ -110,9 +112,9 @@ void Walker::action(const ir::Action& a) {
                         }
                       },
                       [&](const ir::ActOline& x) { region(x.region); }, [&](const ir::ActClear& x) { region(x.region); },
-                      [&](const ir::ActDribble& x) { region(x.region); }, [](const ir::ActShoot&) {},
-                      [](const ir::ActHold&) {}, [](const ir::ActIntercept&) {}, [](const ir::ActStop&) {},
-                      [](const ir::ActMarkGoal&) {}, [](const ir::ActReceiveBall&) {},
+                      [&](const ir::ActDribble& x) { region(x.region); },
+                      // shoot, hold, ...: nothing inside
+                      [](const auto& x) requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {},
                       [&](const ir::ActTackle& x) { arg(x.players); },
                       [&](const ir::ActAttentionTo& x) {
                         if (const auto* r = std::get_if<ir::Region>(&x.target)) {

@@ -27,9 +27,6 @@ enum class PlayerUse {
   argument,     // an action's or point's argument (`bto :players`, `pt :player`, ...)
 };
 
-// What kind of value a parameter reference stands where it is.
-enum class ParamSlot { integer, decimal, point, region };
-
 class Walker {
  public:
   virtual ~Walker() = default;
@@ -37,7 +34,8 @@ class Walker {
 
  protected:
   virtual void on_player(const ir::PlayerRef&, PlayerUse) {}
-  virtual void on_param(const ir::ParamRef&, ParamSlot) {}
+  // `slot`: the kind of value the reference stands for where it is.
+  virtual void on_param(const ir::ParamRef&, ir::ParamType /*slot*/) {}
   virtual void on_point(const ir::Point&) {}
   virtual void on_region(const ir::Region&) {}
   virtual void on_condition(const ir::Condition&) {}
