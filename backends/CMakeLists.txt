@@ -18,8 +18,9 @@ target_sources(setplay_backends PRIVATE src/binary_writer.cpp)
 target_link_libraries(setplay_backends PRIVATE setplay::embedded)
 # Drawings: the state diagram (DOT) and the to-scale field pictures (SVG),
 # which need the league geometry.
-target_sources(setplay_backends PRIVATE src/short_text.cpp src/dot_writer.cpp src/field_scene.cpp src/svg_field_writer.cpp)
+target_sources(setplay_backends PRIVATE src/markup_text.cpp src/short_text.cpp src/dot_writer.cpp src/field_scene.cpp src/svg_field_writer.cpp)
 target_sources(setplay_backends PRIVATE src/label_placer.cpp)
-target_link_libraries(setplay_backends PUBLIC setplay::geometry)
+# Points and regions evaluate through the semantic library's evaluator.
+target_link_libraries(setplay_backends PUBLIC setplay::geometry PRIVATE setplay::semantic)
 # The Promela model of a team running a setplay (`convert --to promela`, `verify`).
 target_sources(setplay_backends PRIVATE src/promela_writer.cpp)

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "setplay/backends/markup_text.hpp"
 #include "setplay/backends/svg_field_writer.hpp"
 
 namespace setplay::cli {
@@ -22,19 +23,7 @@ double rounded(double v) { return std::round(v * 100) / 100; }  // centimetres a
 
 ordered_json point(geometry::Vec2 p) { return ordered_json::array({rounded(p.x), rounded(p.y)}); }
 
-std::string html_text(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string html_text(std::string_view text) { return markup_text(text); }
 
 // JSON inside <script>: `<`, `>` and `&` only occur in strings, where their
 // \u escapes mean the same, so no text can close the element.

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "overload.hpp"
+#include "setplay/backends/markup_text.hpp"
 #include "setplay/ir/number_format.hpp"
 #include "short_text.hpp"
 
@@ -246,25 +247,7 @@ class Writer {
 
 }  // namespace
 
-std::string dot_html_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      case '\n': out += "<br align=\"left\"/>"; break;
-      case '\r': break;
-      default:
-        // Other control characters have no place in a label.
-        out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-    }
-  }
-  return out;
-}
+std::string dot_html_escape(std::string_view text) { return markup_text(text, "<br align=\"left\"/>"); }
 
 std::string write_dot(const ir::Playbook& playbook, const DotOptions& options) {
   return Writer(options).run(playbook);

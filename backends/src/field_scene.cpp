@@ -13,6 +13,7 @@
 #include "overload.hpp"
 #include "setplay/ir/number_format.hpp"
 #include "setplay/geometry/regions.hpp"
+#include "setplay/semantic/static_geometry.hpp"
 #include "short_text.hpp"
 
 namespace setplay::field {
@@ -42,40 +43,13 @@ struct Env {
   std::optional<Vec2> ball;
 };
 
-std::optional<double> literal(const ir::DecimalValue& v) {
-  if (const auto* n = std::get_if<ir::Number>(&v.value)) return n->value;
-  return std::nullopt;
-}
-
-std::optional<Resolved> resolve(const ir::Point& p, const Env& env) {
-  return ir::visit(
-      Overload{[](const ir::PtFixed& f) -> std::optional<Resolved> {
-                 auto x = literal(f.x), y = literal(f.y);
-                 if (!x || !y) return std::nullopt;
-                 return Resolved{{*x, *y}, false};
-               },
-               [&](const ir::PtBall&) -> std::optional<Resolved> {
-                 if (!env.ball) return std::nullopt;
-                 return Resolved{*env.ball, true};
-               },
-               [&](const ir::PtPlayer& pl) -> std::optional<Resolved> {
-                 auto it = env.players.find(shorttext::player(pl.player));
-                 if (it == env.players.end()) return std::nullopt;
-                 return Resolved{it->second.at, true};
-               },
-               [&](const ir::PtRel& r) -> std::optional<Resolved> {
-                 auto x = literal(r.x), y = literal(r.y);
-                 auto base = resolve(*r.base, env);
-                 if (!x || !y || !base) return std::nullopt;
-                 return Resolved{base->at + Vec2{*x, *y}, base->estimated};
-               },
-               [&](const ir::PtSum& s) -> std::optional<Resolved> {
-                 auto a = resolve(*s.lhs, env), b = resolve(*s.rhs, env);
-                 if (!a || !b) return std::nullopt;
-                 return Resolved{a->at + b->at, a->estimated || b->estimated};
-               },
-               [](const ir::ParamRef&) -> std::optional<Resolved> { return std::nullopt; }},
-      p.value);
+// The estimated positions as the shared evaluator's environment.
+GeometryEnvironment environment(const Env& env) {
+  return {env.ball, [&env](const ir::PlayerRef& p) -> std::optional<Vec2> {
+            auto it = env.players.find(shorttext::player(p));
+            if (it == env.players.end()) return std::nullopt;
+            return it->second.at;
+          }};
 }
 
 // Why a region cannot be drawn, for the note under the field.
@@ -88,45 +62,9 @@ std::string unresolved_reason(const ir::Region& r) {
 }
 
 std::optional<ResolvedShape> resolve(const ir::Region& r, const Env& env, const geometry::LeagueProfile& league) {
-  return ir::visit(
-      Overload{[&](const ir::Point& p) -> std::optional<ResolvedShape> {
-                 auto v = resolve(p, env);
-                 if (!v) return std::nullopt;
-                 return ResolvedShape{geometry::make_point(v->at), v->estimated};
-               },
-               [&](const ir::RegNamed& n) -> std::optional<ResolvedShape> {
-                 auto shape = geometry::named_region(n.name, league);
-                 if (!shape) return std::nullopt;
-                 return ResolvedShape{*shape, false};
-               },
-               [&](const ir::Arc& a) -> std::optional<ResolvedShape> {
-                 auto c = resolve(a.center, env);
-                 auto large = literal(a.radius_large);
-                 if (!c || !large) return std::nullopt;
-                 geometry::Arc arc{c->at, 0, *large, 0, 360};
-                 for (auto [value, slot] : {std::pair{&a.radius_small, &arc.radius_small},
-                                            std::pair{&a.angle_begin, &arc.angle_begin},
-                                            std::pair{&a.angle_span, &arc.angle_span}}) {
-                   if (!*value) continue;
-                   auto v = literal(**value);
-                   if (!v) return std::nullopt;
-                   *slot = *v;
-                 }
-                 return ResolvedShape{geometry::make_arc(arc), c->estimated};
-               },
-               [&](const ir::Triang& t) -> std::optional<ResolvedShape> {
-                 auto a = resolve(t.points[0], env), b = resolve(t.points[1], env), c = resolve(t.points[2], env);
-                 if (!a || !b || !c) return std::nullopt;
-                 return ResolvedShape{geometry::make_triangle(a->at, b->at, c->at),
-                                      a->estimated || b->estimated || c->estimated};
-               },
-               [&](const ir::Rec& rc) -> std::optional<ResolvedShape> {
-                 auto a = resolve(rc.points[0], env), b = resolve(rc.points[1], env);
-                 if (!a || !b) return std::nullopt;
-                 return ResolvedShape{geometry::make_rectangle(a->at, b->at), a->estimated || b->estimated};
-               },
-               [](const ir::ParamRef&) -> std::optional<ResolvedShape> { return std::nullopt; }},
-      r.value);
+  auto v = evaluate_shape(r, environment(env), league);
+  if (!v) return std::nullopt;
+  return ResolvedShape{std::move(v->shape), v->estimated};
 }
 
 std::string transition_label(const ir::Transition& t) {

@@ -15,6 +15,7 @@
 #include "field_scene.hpp"
 #include "label_placer.hpp"
 #include "overload.hpp"
+#include "setplay/backends/markup_text.hpp"
 #include "setplay/ir/number_format.hpp"
 #include "setplay/ir/play_mode.hpp"
 #include "short_text.hpp"
@@ -41,20 +42,7 @@ std::string num(double v) {
   return s == "-0" ? "0" : s;
 }
 
-std::string xml(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-    }
-  }
-  return out;
-}
+std::string xml(std::string_view text) { return markup_text(text); }
 
 std::string_view arrow_name(ArrowKind k) {
   switch (k) {

@@ -1,5 +1,7 @@
 #include "setplay/semantic/static_geometry.hpp"
 
+#include <utility>
+
 #include "setplay/geometry/regions.hpp"
 #include "walk.hpp"
 
@@ -8,72 +10,92 @@ namespace setplay {
 using sema::literal;
 using sema::Overload;
 
-std::optional<geometry::Vec2> static_point(const ir::Point& point) {
+std::optional<EvaluatedPoint> evaluate_point(const ir::Point& point, const GeometryEnvironment& env) {
+  using Result = std::optional<EvaluatedPoint>;
+  return ir::visit(Overload{[](const ir::PtFixed& f) -> Result {
+                              auto x = literal(f.x), y = literal(f.y);
+                              if (!x || !y) return std::nullopt;
+                              return EvaluatedPoint{{*x, *y}, false};
+                            },
+                            [&](const ir::PtBall&) -> Result {
+                              if (!env.ball) return std::nullopt;
+                              return EvaluatedPoint{*env.ball, true};
+                            },
+                            [&](const ir::PtPlayer& pl) -> Result {
+                              auto at = env.player ? env.player(pl.player) : std::nullopt;
+                              if (!at) return std::nullopt;
+                              return EvaluatedPoint{*at, true};
+                            },
+                            [&](const ir::PtRel& r) -> Result {
+                              auto x = literal(r.x), y = literal(r.y);
+                              auto base = evaluate_point(*r.base, env);
+                              if (!x || !y || !base) return std::nullopt;
+                              return EvaluatedPoint{base->at + geometry::Vec2{*x, *y}, base->estimated};
+                            },
+                            [&](const ir::PtSum& s) -> Result {
+                              auto a = evaluate_point(*s.lhs, env), b = evaluate_point(*s.rhs, env);
+                              if (!a || !b) return std::nullopt;
+                              return EvaluatedPoint{a->at + b->at, a->estimated || b->estimated};
+                            },
+                            [](const ir::ParamRef&) -> Result { return std::nullopt; }},
+                   point.value);
+}
+
+std::optional<EvaluatedShape> evaluate_shape(const ir::Region& region, const GeometryEnvironment& env,
+                                             const geometry::LeagueProfile& league) {
+  using Result = std::optional<EvaluatedShape>;
   return ir::visit(
-      Overload{[](const ir::PtFixed& f) -> std::optional<geometry::Vec2> {
-                 auto x = literal(f.x), y = literal(f.y);
-                 if (!x || !y) return std::nullopt;
-                 return geometry::Vec2{*x, *y};
+      Overload{[&](const ir::Point& p) -> Result {
+                 auto v = evaluate_point(p, env);
+                 if (!v) return std::nullopt;
+                 return EvaluatedShape{geometry::make_point(v->at), v->estimated};
                },
-               [](const ir::PtRel& r) -> std::optional<geometry::Vec2> {
-                 auto x = literal(r.x), y = literal(r.y);
-                 auto base = static_point(*r.base);
-                 if (!x || !y || !base) return std::nullopt;
-                 return geometry::Vec2{base->x + *x, base->y + *y};
+               [&](const ir::RegNamed& n) -> Result {
+                 auto shape = geometry::named_region(n.name, league);
+                 if (!shape) return std::nullopt;
+                 return EvaluatedShape{*shape, false};
                },
-               [](const ir::PtSum& s) -> std::optional<geometry::Vec2> {
-                 auto a = static_point(*s.lhs), b = static_point(*s.rhs);
+               [&](const ir::Arc& a) -> Result {
+                 auto c = evaluate_point(a.center, env);
+                 auto large = literal(a.radius_large);
+                 if (!c || !large) return std::nullopt;
+                 geometry::Arc arc{c->at, 0, *large, 0, 360};
+                 for (auto [value, slot] : {std::pair{&a.radius_small, &arc.radius_small},
+                                            std::pair{&a.angle_begin, &arc.angle_begin},
+                                            std::pair{&a.angle_span, &arc.angle_span}}) {
+                   if (!*value) continue;
+                   auto v = literal(**value);
+                   if (!v) return std::nullopt;
+                   *slot = *v;
+                 }
+                 return EvaluatedShape{geometry::make_arc(arc), c->estimated};
+               },
+               [&](const ir::Triang& t) -> Result {
+                 auto a = evaluate_point(t.points[0], env), b = evaluate_point(t.points[1], env),
+                      c = evaluate_point(t.points[2], env);
+                 if (!a || !b || !c) return std::nullopt;
+                 return EvaluatedShape{geometry::make_triangle(a->at, b->at, c->at),
+                                       a->estimated || b->estimated || c->estimated};
+               },
+               [&](const ir::Rec& rc) -> Result {
+                 auto a = evaluate_point(rc.points[0], env), b = evaluate_point(rc.points[1], env);
                  if (!a || !b) return std::nullopt;
-                 return *a + *b;
+                 return EvaluatedShape{geometry::make_rectangle(a->at, b->at), a->estimated || b->estimated};
                },
-               [](const auto&) -> std::optional<geometry::Vec2> { return std::nullopt; }},
-      point.value);
+               [](const ir::ParamRef&) -> Result { return std::nullopt; }},
+      region.value);
+}
+
+std::optional<geometry::Vec2> static_point(const ir::Point& point) {
+  auto p = evaluate_point(point, {});
+  if (!p) return std::nullopt;
+  return p->at;
 }
 
 std::optional<geometry::Shape> static_shape(const ir::Region& region, const geometry::LeagueProfile& league) {
-  return ir::visit(
-      Overload{[](const ir::Point& p) -> std::optional<geometry::Shape> {
-                 auto v = static_point(p);
-                 if (!v) return std::nullopt;
-                 return geometry::make_point(*v);
-               },
-               [&](const ir::RegNamed& n) -> std::optional<geometry::Shape> {
-                 return geometry::named_region(n.name, league);
-               },
-               [](const ir::Arc& a) -> std::optional<geometry::Shape> {
-                 auto c = static_point(a.center);
-                 auto large = literal(a.radius_large);
-                 if (!c || !large) return std::nullopt;
-                 geometry::Arc arc{*c, 0, *large, 0, 360};
-                 if (a.radius_small) {
-                   auto v = literal(*a.radius_small);
-                   if (!v) return std::nullopt;
-                   arc.radius_small = *v;
-                 }
-                 if (a.angle_begin) {
-                   auto v = literal(*a.angle_begin);
-                   if (!v) return std::nullopt;
-                   arc.angle_begin = *v;
-                 }
-                 if (a.angle_span) {
-                   auto v = literal(*a.angle_span);
-                   if (!v) return std::nullopt;
-                   arc.angle_span = *v;
-                 }
-                 return geometry::make_arc(arc);
-               },
-               [](const ir::Triang& t) -> std::optional<geometry::Shape> {
-                 auto a = static_point(t.points[0]), b = static_point(t.points[1]), c = static_point(t.points[2]);
-                 if (!a || !b || !c) return std::nullopt;
-                 return geometry::make_triangle(*a, *b, *c);
-               },
-               [](const ir::Rec& r) -> std::optional<geometry::Shape> {
-                 auto a = static_point(r.points[0]), b = static_point(r.points[1]);
-                 if (!a || !b) return std::nullopt;
-                 return geometry::make_rectangle(*a, *b);
-               },
-               [](const ir::ParamRef&) -> std::optional<geometry::Shape> { return std::nullopt; }},
-      region.value);
+  auto s = evaluate_shape(region, {}, league);
+  if (!s) return std::nullopt;
+  return std::move(s->shape);
 }
 
 }  // namespace setplay
