@@ -37,6 +37,6 @@ target_link_libraries(setplay_frontend PUBLIC setplay::ir PRIVATE Boost::headers
 target_link_libraries(setplay_frontend PRIVATE $<BUILD_INTERFACE:tinyxml2::tinyxml2> $<INSTALL_INTERFACE:tinyxml2>)
 setplay_warnings(setplay_frontend)
 # The binary decoder; the format's constants live in the embedded headers.
-target_sources(setplay_frontend PRIVATE binary/binary_reader.cpp)
+target_sources(setplay_frontend PRIVATE binary/binary_reader.cpp binary/trace.cpp)
 target_link_libraries(setplay_frontend PRIVATE setplay::embedded)
 target_link_libraries(setplay_frontend PRIVATE setplay::diagnostics)

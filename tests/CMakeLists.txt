@@ -16,7 +16,7 @@ target_compile_definitions(setplay_unit_tests PRIVATE
   SETPLAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 setplay_warnings(setplay_unit_tests)
 # The execution engine and the simulator (test_runtime_*.cpp, docs/runtime.md).
-target_link_libraries(setplay_unit_tests PRIVATE setplay::runtime setplay_simulate)
+target_link_libraries(setplay_unit_tests PRIVATE setplay::runtime setplay_simulate setplay::embedded)
 catch_discover_tests(setplay_unit_tests TEST_PREFIX "unit/")
 
 # --- golden tests through the CLI: one CTest test per file -------------------

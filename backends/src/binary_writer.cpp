@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <unordered_map>
 
 #include "overload.hpp"
 #include "setplay/embedded/crc32.hpp"
 #include "setplay/embedded/format.hpp"
 #include "setplay/ir/number_format.hpp"
+#include "setplay/syntax/binary_tags.hpp"
 
 namespace setplay {
 
@@ -64,6 +66,15 @@ Decimal decompose(double value) {
   d.exponent = m == 0 ? 0 : exp;
   return d;
 }
+
+// A row's tags by IR alternative: the actions, conditions and transitions
+// stand in the table in variant order (ir/src/syntax.cpp).
+constexpr auto kActionRows = syntax::own_ids<syntax::Kind::action>();
+constexpr auto kConditionRows = syntax::own_ids<syntax::Kind::condition>();
+constexpr auto kTransitionRows = syntax::own_ids<syntax::Kind::transition>();
+// `bto` to players follows the four tags of `bto` to a region.
+constexpr unsigned kBtoPlayers = spb::kActBtoPlayers - spb::kActBtoRegion;
+static_assert(kBtoPlayers == 4);
 
 class Encoder {
  public:
@@ -329,56 +340,54 @@ class Encoder {
   void action(Bytes& out, const ir::Action& a) {
     if (!enter()) return;
     prefix(out, a.comments);
+    // The row's first tag (forms.def); forms with variants add to it.
+    const unsigned base = syntax::binary_tag(kActionRows[a.value.index()]);
     ir::visit(
-        Overload{[&](const ir::ActPos& x) { tag(out, spb::kActPos), region(out, x.region); },
+        Overload{[&](const ir::ActPos& x) { tag(out, base), region(out, x.region); },
                  [&](const ir::ActBto& x) {
                    unsigned type = x.type ? 1 + static_cast<unsigned>(*x.type) : 0;
                    if (const auto* r = std::get_if<ir::Region>(&x.target)) {
-                     tag(out, spb::kActBtoRegion + type);
+                     tag(out, base + type);
                      region(out, *r);
                    } else {
-                     tag(out, spb::kActBtoPlayers + type);
+                     tag(out, base + kBtoPlayers + type);
                      players(out, std::get<ir::PlayerList>(x.target));
                    }
                  },
-                 [&](const ir::ActMark& x) { tag(out, spb::kActMark), players(out, x.players); },
+                 [&](const ir::ActMark& x) { tag(out, base), players(out, x.players); },
                  [&](const ir::ActMarkLine& x) {
                    if (const auto* pl = std::get_if<ir::PlayerList>(&x.target)) {
-                     tag(out, spb::kActMarkLinePlayers);
+                     tag(out, base);
                      players(out, *pl);
                    } else {
-                     tag(out, spb::kActMarkLineRegion);
+                     tag(out, base + 1);
                      region(out, std::get<ir::Region>(x.target));
                    }
                  },
-                 [&](const ir::ActOline& x) { tag(out, spb::kActOline), region(out, x.region); },
-                 [&](const ir::ActClear& x) { tag(out, spb::kActClear), region(out, x.region); },
-                 [&](const ir::ActDribble& x) { tag(out, spb::kActDribble), region(out, x.region); },
-                 [&](const ir::ActShoot&) { tag(out, spb::kActShoot); },
-                 [&](const ir::ActHold&) { tag(out, spb::kActHold); },
-                 [&](const ir::ActIntercept&) { tag(out, spb::kActIntercept); },
-                 [&](const ir::ActStop&) { tag(out, spb::kActStop); },
-                 [&](const ir::ActMarkGoal&) { tag(out, spb::kActMarkGoal); },
-                 [&](const ir::ActReceiveBall&) { tag(out, spb::kActReceiveBall); },
-                 [&](const ir::ActTackle& x) { tag(out, spb::kActTackle), players(out, x.players); },
+                 [&](const ir::ActOline& x) { tag(out, base), region(out, x.region); },
+                 [&](const ir::ActClear& x) { tag(out, base), region(out, x.region); },
+                 [&](const ir::ActDribble& x) { tag(out, base), region(out, x.region); },
+                 // shoot, hold, intercept, stop, markGoal, receiveBall: the tag alone.
+                 [&](const auto& x) requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> { tag(out, base); },
+                 [&](const ir::ActTackle& x) { tag(out, base), players(out, x.players); },
                  [&](const ir::ActAttentionTo& x) {
                    if (const auto* r = std::get_if<ir::Region>(&x.target)) {
-                     tag(out, spb::kActAttentionRegion);
+                     tag(out, base);
                      region(out, *r);
                      return;
                    }
-                   ir::visit(Overload{[&](const ir::ObjBall&) { tag(out, spb::kActAttentionBall); },
-                                       [&](const ir::ObjOppGoal&) { tag(out, spb::kActAttentionOppGoal); },
-                                       [&](const ir::ObjOwnGoal&) { tag(out, spb::kActAttentionOwnGoal); },
+                   ir::visit(Overload{[&](const ir::ObjBall&) { tag(out, base + 1); },
+                                       [&](const ir::ObjOppGoal&) { tag(out, base + 2); },
+                                       [&](const ir::ObjOwnGoal&) { tag(out, base + 3); },
                                        [&](const ir::PlayerRef& p) {
-                                         tag(out, spb::kActAttentionPlayer);
+                                         tag(out, base + 4);
                                          player(out, p);
                                        }},
                               std::get<ir::Object>(x.target).value);
                  },
-                 [&](const ir::ActMoveToOffsideLine& x) { tag(out, spb::kActMoveToOffside), decimal(out, x.y); },
+                 [&](const ir::ActMoveToOffsideLine& x) { tag(out, base), decimal(out, x.y); },
                  [&](const ir::ActSeq& x) {
-                   tag(out, spb::kActSeq);
+                   tag(out, base);
                    put_varint(out, x.actions.size());
                    for (const auto& s : x.actions) action(out, s);
                  }},
@@ -386,52 +395,53 @@ class Encoder {
     --depth_;
   }
 
-  void compare(Bytes& out, unsigned subject, const ir::Comparison& c) {
-    tag(out, spb::kCondCompare + subject * spb::kCompareOps + static_cast<unsigned>(c.op));
+  void compare(Bytes& out, unsigned base, const ir::Comparison& c) {
+    tag(out, base + static_cast<unsigned>(c.op));
     put_varint(out, zigzag(c.value.value));
   }
 
   void condition(Bytes& out, const ir::Condition& c) {
     if (!enter()) return;
     prefix(out, c.comments);
-    auto operands = [&](unsigned t, const std::vector<ir::Condition>& cs) {
-      tag(out, t);
+    const unsigned base = syntax::binary_tag(kConditionRows[c.value.index()]);
+    auto operands = [&](const std::vector<ir::Condition>& cs) {
+      tag(out, base);
       put_varint(out, cs.size());
       for (const auto& o : cs) condition(out, o);
     };
-    ir::visit(Overload{[&](const ir::CondTrue&) { tag(out, spb::kCondTrue); },
-                        [&](const ir::CondFalse&) { tag(out, spb::kCondFalse); },
-                        [&](const ir::CondAnd& x) { operands(spb::kCondAnd, x.operands); },
-                        [&](const ir::CondOr& x) { operands(spb::kCondOr, x.operands); },
-                        [&](const ir::CondNot& x) { tag(out, spb::kCondNot), condition(out, *x.operand); },
-                        [&](const ir::CondPlayMode& x) { tag(out, spb::kCondPlayMode + static_cast<unsigned>(x.mode)); },
-                        [&](const ir::CondBallPos& x) { tag(out, spb::kCondBallPos), region(out, x.region); },
+    // true, false: the tag alone.
+    ir::visit(Overload{[&](const auto& x) requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> { tag(out, base); },
+                        [&](const ir::CondAnd& x) { operands(x.operands); },
+                        [&](const ir::CondOr& x) { operands(x.operands); },
+                        [&](const ir::CondNot& x) { tag(out, base), condition(out, *x.operand); },
+                        [&](const ir::CondPlayMode& x) { tag(out, base + static_cast<unsigned>(x.mode)); },
+                        [&](const ir::CondBallPos& x) { tag(out, base), region(out, x.region); },
                         [&](const ir::CondPlayerPos& x) {
-                          tag(out, spb::kCondPlayerPos | (x.min ? 1 : 0) | (x.max ? 2 : 0));
+                          tag(out, base | (x.min ? 1 : 0) | (x.max ? 2 : 0));
                           players(out, x.players);
                           if (x.min) integer_value(out, *x.min);
                           if (x.max) integer_value(out, *x.max);
                           region(out, x.region);
                         },
-                        [&](const ir::CondBallOwner& x) { tag(out, spb::kCondBallOwner), players(out, x.players); },
-                        [&](const ir::CondCanShoot& x) { tag(out, spb::kCondCanShoot), players(out, x.players); },
+                        [&](const ir::CondBallOwner& x) { tag(out, base), players(out, x.players); },
+                        [&](const ir::CondCanShoot& x) { tag(out, base), players(out, x.players); },
                         [&](const ir::CondCanPassPlayer& x) {
-                          tag(out, spb::kCondCanPassPl);
+                          tag(out, base);
                           players(out, x.from);
                           players(out, x.to);
                         },
                         [&](const ir::CondCanPassRegion& x) {
-                          tag(out, spb::kCondCanPassReg);
+                          tag(out, base);
                           players(out, x.from);
                           region(out, x.to);
                         },
                         [&](const ir::CondNearOffsideLine& x) {
-                          tag(out, spb::kCondNearOffside), players(out, x.players);
+                          tag(out, base), players(out, x.players);
                         },
-                        [&](const ir::CondTime& x) { compare(out, 0, x); },
-                        [&](const ir::CondOurGoals& x) { compare(out, 1, x); },
-                        [&](const ir::CondOppGoals& x) { compare(out, 2, x); },
-                        [&](const ir::CondGoalDiff& x) { compare(out, 3, x); }},
+                        [&](const ir::CondTime& x) { compare(out, base, x); },
+                        [&](const ir::CondOurGoals& x) { compare(out, base, x); },
+                        [&](const ir::CondOppGoals& x) { compare(out, base, x); },
+                        [&](const ir::CondGoalDiff& x) { compare(out, base, x); }},
                c.value);
     --depth_;
   }
@@ -445,8 +455,9 @@ class Encoder {
 
   void transition(Bytes& out, const ir::Transition& t) {
     prefix(out, t.comments);
-    auto body = [&](unsigned kind, const std::optional<ir::Condition>& c,
-                    const std::optional<ir::DirectiveList>& ds, const ir::Integer* next) {
+    const unsigned kind = syntax::binary_tag(kTransitionRows[t.value.index()]);
+    auto body = [&](const std::optional<ir::Condition>& c, const std::optional<ir::DirectiveList>& ds,
+                    const ir::Integer* next) {
       const std::uint64_t dirs = ds ? ds->items.size() + 1 : 0;
       put_varint(out, kind | (c ? spb::kTransHasCondition : 0u) | dirs << spb::kTransDirectivesShift);
       if (next != nullptr) uint(out, next->value, "a `nextStep` id");
@@ -455,9 +466,9 @@ class Encoder {
         for (const auto& d : ds->items) directive(out, d);
       }
     };
-    ir::visit(Overload{[&](const ir::NextStep& x) { body(spb::kTransNext, x.condition, x.directives, &x.step); },
-                        [&](const ir::Finish& x) { body(spb::kTransFinish, x.condition, x.directives, nullptr); },
-                        [&](const ir::Abort& x) { body(spb::kTransAbort, x.condition, x.directives, nullptr); }},
+    ir::visit(Overload{[&](const ir::NextStep& x) { body(x.condition, x.directives, &x.step); },
+                        [&](const ir::Finish& x) { body(x.condition, x.directives, nullptr); },
+                        [&](const ir::Abort& x) { body(x.condition, x.directives, nullptr); }},
                t.value);
   }
 

@@ -5,6 +5,7 @@
 // optional values left out.
 #include "form_tree.hpp"
 
+#include <algorithm>
 #include <span>
 #include <type_traits>
 
@@ -34,12 +35,20 @@ Node form(std::string_view head, SourceRange range = {}) {
   return n;
 }
 
-// A form named by its row in the language table, in both spellings.
+// A form named by its row in the language table, in both spellings (an
+// attention object has no s-expression head: it is written by its XML name).
 Node form(syntax::FormId id, SourceRange range = {}) {
   const syntax::Form& row = syntax::form(id);
-  Node n = form(row.head, range);
-  if (row.xml != row.head) n.xml_head = row.xml;
+  Node n = form(row.head.empty() ? row.xml : row.head, range);
+  if (!row.head.empty() && row.xml != row.head) n.xml_head = row.xml;
+  n.row = &row;
   return n;
+}
+
+syntax::As xml_as(const syntax::Form* row, std::string_view name) {
+  if (row == nullptr || name.empty()) return syntax::As::either;
+  auto i = syntax::key_index(row->id, name);
+  return i ? row->keys[*i].as : syntax::As::either;
 }
 
 Node list_form(std::string_view head = "list") {
@@ -55,8 +64,16 @@ Node filled_list() {
   return n;
 }
 
-void key(Node& f, std::string_view k, Node&& value) { f.args.push_back(Arg{k, false, std::move(value)}); }
-void item(Node& f, Node&& value, std::string_view xml_name = {}) { f.args.push_back(Arg{xml_name, true, std::move(value)}); }
+// A keyword argument goes to its place in the table's write order, whatever
+// the order of the calls; its XML spelling comes from the row.
+void key(Node& f, std::string_view k, Node&& value) {
+  Arg a{k, false, std::move(value), xml_as(f.row, k), f.row != nullptr ? syntax::write_rank(f.row->id, k) : 0};
+  auto later = std::find_if(f.args.begin(), f.args.end(), [&](const Arg& b) { return !b.positional && b.rank > a.rank; });
+  f.args.insert(later, std::move(a));
+}
+void item(Node& f, Node&& value, std::string_view xml_name = {}) {
+  f.args.push_back(Arg{xml_name, true, std::move(value), xml_as(f.row, xml_name), 0});
+}
 
 Node number(double value) { return atom(ir::format_number(value)); }
 Node integer(std::int64_t value) { return atom(fmt::to_string(value)); }
@@ -66,9 +83,19 @@ Node with_comments(Node n, const ir::Comments& comments) {
   return n;
 }
 
-// `(decimal :name N)` and its siblings.
+// The declaration row of a parameter type: `(decimal :name N)` and its siblings.
+syntax::FormId param_row(ir::ParamType t) {
+  switch (t) {
+    case ir::ParamType::integer: return syntax::FormId::param_integer;
+    case ir::ParamType::decimal: return syntax::FormId::param_decimal;
+    case ir::ParamType::point: return syntax::FormId::param_point;
+    case ir::ParamType::region: return syntax::FormId::param_region;
+  }
+  return syntax::FormId::param_decimal;
+}
+
 Node param_form(const ir::ParamRef& p) {
-  Node f = form(ir::name(*p.written_type), p.range);
+  Node f = form(param_row(*p.written_type), p.range);
   key(f, "name", atom(p.name));
   return f;
 }
@@ -98,12 +125,12 @@ Node integer_value(const ir::IntegerValue& v) {
 Node player(const ir::PlayerRef& p, bool declaring = false) {
   return ir::visit(Overload{[&](const ir::RoleRef& r) {
                                if (!declaring) return atom(r.name, AtomKind::role);
-                               Node f = form("playerRole", p.range);
+                               Node f = form(syntax::FormId::player_role, p.range);
                                key(f, "roleName", atom(r.name));
                                return f;
                              },
                              [&](const ir::FixedPlayer& fp) {
-                               Node f = form("player", p.range);
+                               Node f = form(syntax::FormId::player, p.range);
                                key(f, "team", atom(std::string(ir::name(fp.team))));
                                key(f, "number", integer(fp.number));
                                return f;
@@ -121,7 +148,7 @@ Node player_list(const ir::PlayerList& list, bool declaring = false) {
 Node point(const ir::Point& p);
 
 Node point_fixed(const ir::PtFixed& f, SourceRange range) {
-  Node n = form("pt", range);
+  Node n = form(syntax::FormId::pt, range);
   key(n, "x", decimal(f.x));
   key(n, "y", decimal(f.y));
   return n;
@@ -130,17 +157,17 @@ Node point_fixed(const ir::PtFixed& f, SourceRange range) {
 Node point(const ir::Point& p) {
   return ir::visit(Overload{[&](const ir::PtFixed& f) { return point_fixed(f, p.range); },
                              [&](const ir::PtBall&) {
-                               Node n = form("pt", p.range);
+                               Node n = form(syntax::FormId::pt, p.range);
                                item(n, atom("ball", AtomKind::marker), "ball");
                                return n;
                              },
                              [&](const ir::PtPlayer& pl) {
-                               Node n = form("pt", p.range);
+                               Node n = form(syntax::FormId::pt, p.range);
                                key(n, "player", player(pl.player));
                                return n;
                              },
                              [&](const ir::PtRel& r) {
-                               Node n = form("ptRel", p.range);
+                               Node n = form(syntax::FormId::pt_rel, p.range);
                                key(n, "x", decimal(r.x));
                                key(n, "y", decimal(r.y));
                                key(n, "pt", point(*r.base));
@@ -165,12 +192,12 @@ Node points(std::span<const ir::Point> ps) {
 Node region(const ir::Region& r) {
   return ir::visit(Overload{[&](const ir::Point& p) { return point(p); },
                              [&](const ir::RegNamed& n) {
-                               Node f = form("regNamed", r.range);
+                               Node f = form(syntax::FormId::reg_named, r.range);
                                key(f, "name", atom(n.name));
                                return f;
                              },
                              [&](const ir::Arc& a) {
-                               Node f = form("arc", r.range);
+                               Node f = form(syntax::FormId::arc, r.range);
                                key(f, "center", point(a.center));
                                if (a.radius_small) key(f, "radius_small", decimal(*a.radius_small));
                                key(f, "radius_large", decimal(a.radius_large));
@@ -179,12 +206,12 @@ Node region(const ir::Region& r) {
                                return f;
                              },
                              [&](const ir::Triang& t) {
-                               Node f = form("triang", r.range);
+                               Node f = form(syntax::FormId::triang, r.range);
                                key(f, "points", points(t.points));
                                return f;
                              },
                              [&](const ir::Rec& t) {
-                               Node f = form("rec", r.range);
+                               Node f = form(syntax::FormId::rec, r.range);
                                key(f, "points", points(t.points));
                                return f;
                              },
@@ -193,35 +220,35 @@ Node region(const ir::Region& r) {
 }
 
 Node object(const ir::Object& o) {
-  return ir::visit(Overload{[&](const ir::ObjBall&) { return form("ball", o.range); },
-                             [&](const ir::ObjOppGoal&) { return form("oppGoal", o.range); },
-                             [&](const ir::ObjOwnGoal&) { return form("ownGoal", o.range); },
+  return ir::visit(Overload{[&](const ir::ObjBall&) { return form(syntax::FormId::ball, o.range); },
+                             [&](const ir::ObjOppGoal&) { return form(syntax::FormId::opp_goal, o.range); },
+                             [&](const ir::ObjOwnGoal&) { return form(syntax::FormId::own_goal, o.range); },
                              [&](const ir::PlayerRef& p) { return player(p); }},
                     o.value);
 }
 
 Node action(const ir::Action& a);
 
-Node region_action(std::string_view head, const ir::Region& r, SourceRange range) {
+Node region_action(syntax::FormId head, const ir::Region& r, SourceRange range) {
   Node f = form(head, range);
   key(f, "region", region(r));
   return f;
 }
 
-Node players_action(std::string_view head, const ir::PlayerList& pl, SourceRange range) {
+Node players_action(syntax::FormId head, const ir::PlayerList& pl, SourceRange range) {
   Node f = form(head, range);
   key(f, "players", player_list(pl));
   return f;
 }
 
-constexpr auto kActionHeads = syntax::own_heads<syntax::Kind::action>();
+constexpr auto kActionIds = syntax::own_ids<syntax::Kind::action>();
 
 Node action(const ir::Action& a) {
   const SourceRange at = a.range;
   Node n = ir::visit(
-      Overload{[&](const ir::ActPos& x) { return region_action("pos", x.region, at); },
+      Overload{[&](const ir::ActPos& x) { return region_action(syntax::FormId::pos, x.region, at); },
                [&](const ir::ActBto& x) {
-                 Node f = form("bto", at);
+                 Node f = form(syntax::FormId::bto, at);
                  if (const auto* r = std::get_if<ir::Region>(&x.target)) {
                    key(f, "region", region(*r));
                  } else {
@@ -230,9 +257,9 @@ Node action(const ir::Action& a) {
                  if (x.type) key(f, "type", atom(std::string(ir::name(*x.type))));
                  return f;
                },
-               [&](const ir::ActMark& x) { return players_action("mark", x.players, at); },
+               [&](const ir::ActMark& x) { return players_action(syntax::FormId::mark, x.players, at); },
                [&](const ir::ActMarkLine& x) {
-                 Node f = form("markl", at);
+                 Node f = form(syntax::FormId::markl, at);
                  if (const auto* pl = std::get_if<ir::PlayerList>(&x.target)) {
                    key(f, "players", player_list(*pl));
                  } else {
@@ -240,17 +267,17 @@ Node action(const ir::Action& a) {
                  }
                  return f;
                },
-               [&](const ir::ActOline& x) { return region_action("oline", x.region, at); },
-               [&](const ir::ActClear& x) { return region_action("clear", x.region, at); },
-               [&](const ir::ActDribble& x) { return region_action("dribble", x.region, at); },
+               [&](const ir::ActOline& x) { return region_action(syntax::FormId::oline, x.region, at); },
+               [&](const ir::ActClear& x) { return region_action(syntax::FormId::clear, x.region, at); },
+               [&](const ir::ActDribble& x) { return region_action(syntax::FormId::dribble, x.region, at); },
                // shoot, hold, intercept, stop, markGoal, receiveBall: the head alone,
                // the table's row at the variant's index.
                [&](const auto& x) -> Node requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
-                 return form(kActionHeads[a.value.index()], at);
+                 return form(kActionIds[a.value.index()], at);
                },
-               [&](const ir::ActTackle& x) { return players_action("tackle", x.players, at); },
+               [&](const ir::ActTackle& x) { return players_action(syntax::FormId::tackle, x.players, at); },
                [&](const ir::ActAttentionTo& x) {
-                 Node f = form("attentionTo", at);
+                 Node f = form(syntax::FormId::attention_to, at);
                  if (const auto* r = std::get_if<ir::Region>(&x.target)) {
                    key(f, "region", region(*r));
                  } else {
@@ -259,12 +286,12 @@ Node action(const ir::Action& a) {
                  return f;
                },
                [&](const ir::ActMoveToOffsideLine& x) {
-                 Node f = form("moveToOffSideLine", at);
+                 Node f = form(syntax::FormId::move_to_offside_line, at);
                  key(f, "y", decimal(x.y));
                  return f;
                },
                [&](const ir::ActSeq& x) {
-                 Node f = form("seq", at);
+                 Node f = form(syntax::FormId::seq, at);
                  for (const auto& s : x.actions) item(f, action(s));
                  return f;
                }},
@@ -274,74 +301,74 @@ Node action(const ir::Action& a) {
 
 Node condition(const ir::Condition& c);
 
-Node operands(std::string_view head, const std::vector<ir::Condition>& cs, SourceRange range) {
+Node operands(syntax::FormId head, const std::vector<ir::Condition>& cs, SourceRange range) {
   Node f = form(head, range);
   for (const auto& c : cs) item(f, condition(c));
   return f;
 }
 
-Node comparison(std::string_view head, const ir::Comparison& cmp, SourceRange range) {
+Node comparison(syntax::FormId head, const ir::Comparison& cmp, SourceRange range) {
   Node f = form(head, range);
   item(f, atom(std::string(ir::name(cmp.op))), "op");
   item(f, integer(cmp.value.value), "value");
   return f;
 }
 
-constexpr auto kConditionHeads = syntax::own_heads<syntax::Kind::condition>();
+constexpr auto kConditionIds = syntax::own_ids<syntax::Kind::condition>();
 
 Node condition(const ir::Condition& c) {
   const SourceRange at = c.range;
   Node n = ir::visit(
       Overload{// true, false: the head alone, the table's row at the variant's index.
                [&](const auto& x) -> Node requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
-                 return form(kConditionHeads[c.value.index()], at);
+                 return form(kConditionIds[c.value.index()], at);
                },
-               [&](const ir::CondAnd& x) { return operands("and", x.operands, at); },
-               [&](const ir::CondOr& x) { return operands("or", x.operands, at); },
+               [&](const ir::CondAnd& x) { return operands(syntax::FormId::cond_and, x.operands, at); },
+               [&](const ir::CondOr& x) { return operands(syntax::FormId::cond_or, x.operands, at); },
                [&](const ir::CondNot& x) {
-                 Node f = form("not", at);
+                 Node f = form(syntax::FormId::cond_not, at);
                  item(f, condition(*x.operand));
                  return f;
                },
                [&](const ir::CondPlayMode& x) {
-                 Node f = form("playm", at);
+                 Node f = form(syntax::FormId::playm, at);
                  item(f, atom(std::string(ir::name(x.mode))), "mode");
                  return f;
                },
-               [&](const ir::CondBallPos& x) { return region_action("bpos", x.region, at); },
+               [&](const ir::CondBallPos& x) { return region_action(syntax::FormId::bpos, x.region, at); },
                [&](const ir::CondPlayerPos& x) {
-                 Node f = form("ppos", at);
+                 Node f = form(syntax::FormId::ppos, at);
                  key(f, "players", player_list(x.players));
                  if (x.min) key(f, "min", integer_value(*x.min));
                  if (x.max) key(f, "max", integer_value(*x.max));
                  key(f, "region", region(x.region));
                  return f;
                },
-               [&](const ir::CondBallOwner& x) { return players_action("bowner", x.players, at); },
-               [&](const ir::CondCanShoot& x) { return players_action("canShoot", x.players, at); },
+               [&](const ir::CondBallOwner& x) { return players_action(syntax::FormId::bowner, x.players, at); },
+               [&](const ir::CondCanShoot& x) { return players_action(syntax::FormId::can_shoot, x.players, at); },
                [&](const ir::CondCanPassPlayer& x) {
-                 Node f = form("canPassPl", at);
+                 Node f = form(syntax::FormId::can_pass_pl, at);
                  key(f, "from", player_list(x.from));
                  key(f, "to", player_list(x.to));
                  return f;
                },
                [&](const ir::CondCanPassRegion& x) {
-                 Node f = form("canPassReg", at);
+                 Node f = form(syntax::FormId::can_pass_reg, at);
                  key(f, "from", player_list(x.from));
                  key(f, "to", region(x.to));
                  return f;
                },
-               [&](const ir::CondNearOffsideLine& x) { return players_action("nearOffsideLine", x.players, at); },
-               [&](const ir::CondTime& x) { return comparison("time", x, at); },
-               [&](const ir::CondOurGoals& x) { return comparison("our_goals", x, at); },
-               [&](const ir::CondOppGoals& x) { return comparison("opp_goals", x, at); },
-               [&](const ir::CondGoalDiff& x) { return comparison("goal_diff", x, at); }},
+               [&](const ir::CondNearOffsideLine& x) { return players_action(syntax::FormId::near_offside_line, x.players, at); },
+               [&](const ir::CondTime& x) { return comparison(syntax::FormId::time, x, at); },
+               [&](const ir::CondOurGoals& x) { return comparison(syntax::FormId::our_goals, x, at); },
+               [&](const ir::CondOppGoals& x) { return comparison(syntax::FormId::opp_goals, x, at); },
+               [&](const ir::CondGoalDiff& x) { return comparison(syntax::FormId::goal_diff, x, at); }},
       c.value);
   return with_comments(std::move(n), c.comments);
 }
 
 Node directive(const ir::Directive& d) {
-  Node f = form(d.negated ? "dont" : "do", d.range);
+  Node f = form(d.negated ? syntax::FormId::dont : syntax::FormId::do_, d.range);
   key(f, "players", player_list(d.players));
   Node actions = list_form();
   actions.bare_if_single = true;
@@ -361,18 +388,18 @@ void transition_body(Node& f, const std::optional<ir::Condition>& c, const std::
 
 Node transition(const ir::Transition& t) {
   Node n = ir::visit(Overload{[&](const ir::NextStep& x) {
-                                 Node f = form("nextStep", t.range);
+                                 Node f = form(syntax::FormId::next_step, t.range);
                                  key(f, "id", integer(x.step.value));
                                  transition_body(f, x.condition, x.directives);
                                  return f;
                                },
                                [&](const ir::Finish& x) {
-                                 Node f = form("finish", t.range);
+                                 Node f = form(syntax::FormId::finish, t.range);
                                  transition_body(f, x.condition, x.directives);
                                  return f;
                                },
                                [&](const ir::Abort& x) {
-                                 Node f = form("abort", t.range);
+                                 Node f = form(syntax::FormId::abort, t.range);
                                  transition_body(f, x.condition, x.directives);
                                  return f;
                                }},
@@ -382,14 +409,14 @@ Node transition(const ir::Transition& t) {
 
 Node participation(const ir::Participation& p) {
   if (!p.at) return with_comments(player(p.player), p.comments);
-  Node f = form("at", p.range);
+  Node f = form(syntax::FormId::at, p.range);
   item(f, player(p.player));
   item(f, region(*p.at));
   return with_comments(std::move(f), p.comments);
 }
 
 Node step(const ir::Step& s) {
-  Node f = form("step", s.range);
+  Node f = form(syntax::FormId::step, s.range);
   key(f, "id", integer(s.id.value));
   if (s.wait_time) key(f, "waitTime", number(s.wait_time->value));
   if (s.abort_time) key(f, "abortTime", number(s.abort_time->value));
@@ -405,13 +432,13 @@ Node step(const ir::Step& s) {
 }
 
 Node parameter(const ir::Parameter& p) {
-  Node f = form(ir::name(p.type), p.range);
+  Node f = form(param_row(p.type), p.range);
   key(f, "name", atom(p.name));
   return with_comments(std::move(f), p.comments);
 }
 
 Node setplay(const ir::Setplay& sp) {
-  Node f = form("setplay", sp.range);
+  Node f = form(syntax::FormId::setplay, sp.range);
   key(f, "name", atom(sp.name));
   if (sp.id) key(f, "id", integer(sp.id->value));
   if (sp.invertible) key(f, "invertible", atom(*sp.invertible ? "true" : "false"));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "setplay/ir/ir.hpp"
+#include "setplay/syntax/forms.hpp"
 
 namespace setplay::writer {
 
@@ -28,6 +29,8 @@ struct Node {
   bool is_form = false;
   AtomKind atom = AtomKind::scalar;
   std::string text;  // an atom's text, or a form's head
+  // The form's row in the language table; null for atoms and lists.
+  const syntax::Form* row = nullptr;
   // XML spells a few heads differently (`+` is `sum`); empty when the same.
   std::string_view xml_head;
   // `(list ...)` and the `(seq STEP...)` of `:steps`: XML puts the items
@@ -59,6 +62,11 @@ struct Arg {
   std::string_view key;
   bool positional = false;
   Node value;
+  // From the row's key: an attribute or an element in XML (`either`: the
+  // value's shape decides), and the place among the keys in the canonical
+  // order (syntax::write_rank).
+  syntax::As as = syntax::As::either;
+  std::size_t rank = 0;
 };
 
 // One setplay's tree. Writers build, render and drop one setplay at a time,

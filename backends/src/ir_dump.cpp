@@ -1,15 +1,29 @@
 #include "setplay/backends/ir_dump.hpp"
 
+#include <string>
+#include <type_traits>
+
 #include <fmt/format.h>
 
 #include "setplay/ir/number_format.hpp"
 #include "setplay/ir/visit.hpp"
+#include "setplay/syntax/forms.hpp"
 
 namespace setplay {
 
 namespace {
 
 using ir::Overload;
+
+// The forms without arguments are named after their rows, which stand in
+// variant order (ir/src/syntax.cpp): `receiveBall` dumps as ReceiveBall.
+constexpr auto kActionHeads = syntax::own_heads<syntax::Kind::action>();
+constexpr auto kConditionHeads = syntax::own_heads<syntax::Kind::condition>();
+std::string capitalised(std::string_view head) {
+  std::string out(head);
+  if (!out.empty() && out[0] >= 'a' && out[0] <= 'z') out[0] = static_cast<char>(out[0] - 'a' + 'A');
+  return out;
+}
 
 class Dumper {
  public:
@@ -154,12 +168,10 @@ class Dumper {
                         [&](const ir::ActOline& x) { line("Oline {}", at); Indent in(*this); region(x.region); },
                         [&](const ir::ActClear& x) { line("Clear {}", at); Indent in(*this); region(x.region); },
                         [&](const ir::ActDribble& x) { line("Dribble {}", at); Indent in(*this); region(x.region); },
-                        [&](const ir::ActShoot&) { line("Shoot {}", at); },
-                        [&](const ir::ActHold&) { line("Hold {}", at); },
-                        [&](const ir::ActIntercept&) { line("Intercept {}", at); },
-                        [&](const ir::ActStop&) { line("Stop {}", at); },
-                        [&](const ir::ActMarkGoal&) { line("MarkGoal {}", at); },
-                        [&](const ir::ActReceiveBall&) { line("ReceiveBall {}", at); },
+                        // Shoot, Hold, ..., ReceiveBall: the table's head, capitalised
+                        [&](const auto& x) requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
+                          line("{} {}", capitalised(kActionHeads[a.value.index()]), at);
+                        },
                         [&](const ir::ActTackle& x) { line("Tackle {}", at); Indent in(*this); players("Players", x.players); },
                         [&](const ir::ActAttentionTo& x) {
                           line("AttentionTo {}", at);
@@ -195,8 +207,10 @@ class Dumper {
       Indent in(*this);
       for (const auto& x : cs) condition(x);
     };
-    ir::visit(Overload{[&](const ir::CondTrue&) { line("True {}", at); },
-                        [&](const ir::CondFalse&) { line("False {}", at); },
+    ir::visit(Overload{// True, False
+                        [&](const auto& x) requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
+                          line("{} {}", capitalised(kConditionHeads[c.value.index()]), at);
+                        },
                         [&](const ir::CondAnd& x) { operands("And", x.operands); },
                         [&](const ir::CondOr& x) { operands("Or", x.operands); },
                         [&](const ir::CondNot& x) {

@@ -1,7 +1,10 @@
 #include "short_text.hpp"
 
+#include <type_traits>
+
 #include "overload.hpp"
 #include "setplay/ir/number_format.hpp"
+#include "setplay/syntax/forms.hpp"
 
 namespace setplay::shorttext {
 
@@ -100,10 +103,16 @@ std::string region(const ir::Region& r) {
       r.value);
 }
 
+// The rows stand in variant order (ir/src/syntax.cpp).
+constexpr auto kActionHeads = syntax::own_heads<syntax::Kind::action>();
+constexpr auto kConditionHeads = syntax::own_heads<syntax::Kind::condition>();
+
 std::string condition(const ir::Condition& c) {
   return ir::visit(
-      Overload{[](const ir::CondTrue&) { return std::string("true"); },
-               [](const ir::CondFalse&) { return std::string("false"); },
+      Overload{// true, false: the head alone
+               [&](const auto& x) -> std::string requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
+                 return std::string(kConditionHeads[c.value.index()]);
+               },
                [](const ir::CondAnd& a) { return join(a.operands, " & ", operand); },
                [](const ir::CondOr& o) { return join(o.operands, " | ", operand); },
                [](const ir::CondNot& n) { return "!" + operand(*n.operand); },
@@ -146,12 +155,10 @@ std::string action(const ir::Action& a) {
                [](const ir::ActOline& o) { return "oline " + region(o.region); },
                [](const ir::ActClear& c) { return "clear " + region(c.region); },
                [](const ir::ActDribble& d) { return "dribble->" + region(d.region); },
-               [](const ir::ActShoot&) { return std::string("shoot"); },
-               [](const ir::ActHold&) { return std::string("hold"); },
-               [](const ir::ActIntercept&) { return std::string("intercept"); },
-               [](const ir::ActStop&) { return std::string("stop"); },
-               [](const ir::ActMarkGoal&) { return std::string("markGoal"); },
-               [](const ir::ActReceiveBall&) { return std::string("receiveBall"); },
+               // shoot, hold, ...: the head alone (the table's row at the variant's index)
+               [&](const auto& x) -> std::string requires std::is_empty_v<std::remove_cvref_t<decltype(x)>> {
+                 return std::string(kActionHeads[a.value.index()]);
+               },
                [](const ir::ActTackle& t) { return "tackle " + players(t.players); },
                [](const ir::ActAttentionTo& t) {
                  return "look " + ir::visit(Overload{[](const ir::Region& r) { return region(r); },

@@ -1,9 +1,9 @@
 // The XML writer: the canonical form tree (form_tree.hpp) mapped by the rules
 // of docs/xml-format.md. A form is an element named after its head; a
-// keyword whose value is a word or number is an attribute; a keyword whose
-// value is a form, a list or a reference is a child element named after the
-// keyword, holding it; `(list ...)` disappears into that element. `;`
-// comments become XML comments just before the element they belong to.
+// keyword is an attribute or a child element named after it, holding its
+// value, as the language table says (forms.def); `(list ...)` disappears
+// into that element. `;` comments become XML comments just before the
+// element they belong to.
 #include "setplay/backends/xml_writer.hpp"
 
 #include <algorithm>
@@ -23,7 +23,16 @@ using writer::Node;
 
 constexpr std::size_t kIndent = 2;
 
-bool is_attribute(const Arg& a) { return !a.value.is_form && a.value.atom == AtomKind::scalar; }
+// The table's KEY(..., attribute|element|either) column decides; for `either`
+// (a number, or a parameter written inline) a word or number is an attribute.
+bool is_attribute(const Arg& a) {
+  switch (a.as) {
+    case syntax::As::attribute: return true;
+    case syntax::As::element: return false;
+    case syntax::As::either: break;
+  }
+  return !a.value.is_form && a.value.atom == AtomKind::scalar;
+}
 
 // How deep the elements of `n` nest, `n` included.
 std::size_t depth(const Node& n) {

@@ -9,6 +9,7 @@
 // numbers, non-empty lists, operands of `seq`, `and`, `or`), so that every
 // playbook it accepts has a text that reads back to the same IR.
 #include "binary_reader.hpp"
+#include "trace.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -27,7 +28,8 @@
 #include "setplay/embedded/format.hpp"
 #include "setplay/frontend/read_binary.hpp"
 #include "setplay/ir/number_format.hpp"
-#include "setplay/syntax/forms.hpp"
+#include "setplay/syntax/binary_tags.hpp"
+#include "setplay/syntax/empty_forms.hpp"
 
 namespace setplay::binary {
 
@@ -64,20 +66,6 @@ bool is_free_text(std::string_view s) {
   }
   return depth == 0 && is_text(s);
 }
-
-// The heads, in the order of the IR's variants, for `dump`.
-constexpr std::string_view kPointNames[] = {"pt :x :y", "pt ball", "pt :player", "ptRel", "+", "parameter"};
-constexpr std::string_view kRegionNames[] = {"point", "regNamed", "arc", "triang", "rec", "parameter"};
-// Actions, conditions and transitions come from the language table, whose
-// rows stand in variant order (checked in ir/src/syntax.cpp and here).
-constexpr auto kActionNames = syntax::own_heads<syntax::Kind::action>();
-constexpr auto kConditionNames = syntax::own_heads<syntax::Kind::condition>();
-constexpr auto kTransitionNames = syntax::own_heads<syntax::Kind::transition>();
-static_assert(std::size(kPointNames) == std::variant_size_v<decltype(ir::Point::value)>);
-static_assert(std::size(kRegionNames) == std::variant_size_v<decltype(ir::Region::value)>);
-static_assert(kActionNames.size() == std::variant_size_v<decltype(ir::Action::value)>);
-static_assert(kConditionNames.size() == std::variant_size_v<decltype(ir::Condition::value)>);
-static_assert(kTransitionNames.size() == std::variant_size_v<decltype(ir::Transition::value)>);
 
 std::int64_t unzigzag(std::uint64_t v) {
   return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);
@@ -122,30 +110,13 @@ class Decoder {
   }
 
   // ------------------------------------------------------------ trace
-  // What `dump` prints: "a step id" is shown as "step id".
-  static std::string label(std::string_view what) {
-    for (std::string_view article : {"a ", "an ", "the "}) {
-      if (what.starts_with(article)) return std::string(what.substr(article.size()));
-    }
-    return std::string(what);
-  }
+  // The field read from `begin` up to here (trace.hpp).
   void field(std::size_t begin, std::string_view what, std::string value) {
-    if (trace_ == nullptr) return;
-    trace_->push_back({static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(pos_), trace_depth_, label(what),
-                       std::move(value)});
+    trace_.field(begin, pos_, what, std::move(value));
   }
-  std::size_t last_field() const { return trace_ != nullptr && !trace_->empty() ? trace_->size() - 1 : 0; }
-  // A field read further without a field of its own (the second byte of a
-  // two-byte number, the eight of a double) ends where reading stopped, so
-  // that `dump` shows every byte once.
-  void extend(std::size_t index) {
-    if (trace_ != nullptr && !trace_->empty() && index == trace_->size() - 1) {
-      (*trace_)[index].end = static_cast<std::uint32_t>(pos_);
-    }
-  }
-  void describe(std::size_t index, std::string_view text) {
-    if (trace_ != nullptr && index < trace_->size()) (*trace_)[index].value += fmt::format(" ({})", text);
-  }
+  std::size_t last_field() const { return trace_.last(); }
+  void extend(std::size_t index) { trace_.extend(index, pos_); }
+  void describe(std::size_t index, std::string_view text) { trace_.describe(index, text); }
 
   // ------------------------------------------------------------ bytes
   std::uint8_t raw_byte(std::string_view what) {
@@ -216,21 +187,6 @@ class Decoder {
     if (!valid(s)) bad(start, noun, fmt::format("{} is not {}", quoted(s), why));
     return s;
   }
-  static std::string quoted(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-      auto u = static_cast<unsigned char>(c);
-      if (c == '"' || c == '\\') {
-        out += '\\';
-        out += c;
-      } else if (u < 0x20 || u == 0x7F) {
-        out += fmt::format("\\x{:02x}", u);
-      } else {
-        out += c;
-      }
-    }
-    return out + "\"";
-  }
   const std::string& string_at(std::uint64_t index, std::size_t offset) {
     if (index >= strings_.size()) {
       bad(offset, "string index", fmt::format("{} is not below the table's {} strings", index, strings_.size()));
@@ -247,9 +203,9 @@ class Decoder {
     const std::size_t outer = end_;
     end_ = pos_ + static_cast<std::size_t>(size);
     field(pos_, label(what), "");
-    ++trace_depth_;
+    trace_.enter();
     body();
-    --trace_depth_;
+    trace_.leave();
     if (pos_ != end_) stop(diag::binary_trailing_bytes(at(pos_), end_ - pos_, what));
     end_ = outer;
   }
@@ -551,7 +507,7 @@ class Decoder {
         }
         stop(diag::binary_bad_tag(at(start), "point", t));
     }
-    describe(tag_field, kPointNames[p.value.index()]);
+    describe(tag_field, point_name(p.value.index()));
     return p;
   }
 
@@ -606,7 +562,7 @@ class Decoder {
           stop(diag::binary_bad_tag(at(start), "region", t));
         }
     }
-    describe(tag_field, kRegionNames[r.value.index()]);
+    describe(tag_field, region_name(r.value.index()));
     return r;
   }
 
@@ -627,42 +583,52 @@ class Decoder {
       Decoder& d;
       std::size_t field;
       const ir::Action& a;
-      ~Describe() { d.describe(field, kActionNames[a.value.index()]); }
+      ~Describe() { d.describe(field, action_name(a.value.index())); }
     } describe_on_return{*this, tag_field, a};
-    if (t >= spb::kActBtoRegion && t < spb::kActBtoPlayers + 4) {
-      ir::ActBto bto;
-      unsigned type = (t - spb::kActBtoRegion) % 4;
-      if (type != 0) bto.type = static_cast<ir::KickType>(type - 1);
-      if (t < spb::kActBtoPlayers) {
-        bto.target = region();
-      } else {
-        bto.target = players();
+    // The row the tag belongs to (forms.def's binary tags) and the variant
+    // within it; a form without arguments is its tag alone.
+    using F = syntax::FormId;
+    const std::optional<F> row = syntax::form_of_tag(syntax::Kind::action, t);
+    if (!row) stop(diag::binary_bad_tag(at(tag_at), "action", t));
+    if (syntax::emplace_empty(a.value, syntax::place_in_kind(*row))) return a;
+    const unsigned sub = t - syntax::binary_tag(*row);
+    switch (*row) {
+      case F::pos: a.value = ir::ActPos{region()}; break;
+      case F::bto: {
+        ir::ActBto bto;
+        unsigned type = sub % 4;
+        if (type != 0) bto.type = static_cast<ir::KickType>(type - 1);
+        if (sub < 4) {
+          bto.target = region();
+        } else {
+          bto.target = players();
+        }
+        a.value = std::move(bto);
+        break;
       }
-      a.value = std::move(bto);
-      return a;
-    }
-    switch (t) {
-      case spb::kActPos: a.value = ir::ActPos{region()}; break;
-      case spb::kActMark: a.value = ir::ActMark{players()}; break;
-      case spb::kActMarkLinePlayers: a.value = ir::ActMarkLine{players()}; break;
-      case spb::kActMarkLineRegion: a.value = ir::ActMarkLine{region()}; break;
-      case spb::kActOline: a.value = ir::ActOline{region()}; break;
-      case spb::kActClear: a.value = ir::ActClear{region()}; break;
-      case spb::kActDribble: a.value = ir::ActDribble{region()}; break;
-      case spb::kActShoot: a.value = ir::ActShoot{}; break;
-      case spb::kActHold: a.value = ir::ActHold{}; break;
-      case spb::kActIntercept: a.value = ir::ActIntercept{}; break;
-      case spb::kActStop: a.value = ir::ActStop{}; break;
-      case spb::kActMarkGoal: a.value = ir::ActMarkGoal{}; break;
-      case spb::kActReceiveBall: a.value = ir::ActReceiveBall{}; break;
-      case spb::kActTackle: a.value = ir::ActTackle{players()}; break;
-      case spb::kActAttentionRegion: a.value = ir::ActAttentionTo{region()}; break;
-      case spb::kActAttentionBall: a.value = ir::ActAttentionTo{ir::Object{ir::ObjBall{}, {}}}; break;
-      case spb::kActAttentionOppGoal: a.value = ir::ActAttentionTo{ir::Object{ir::ObjOppGoal{}, {}}}; break;
-      case spb::kActAttentionOwnGoal: a.value = ir::ActAttentionTo{ir::Object{ir::ObjOwnGoal{}, {}}}; break;
-      case spb::kActAttentionPlayer: a.value = ir::ActAttentionTo{ir::Object{player(), {}}}; break;
-      case spb::kActMoveToOffside: a.value = ir::ActMoveToOffsideLine{decimal_value()}; break;
-      case spb::kActSeq: {
+      case F::mark: a.value = ir::ActMark{players()}; break;
+      case F::markl:
+        if (sub == 0) {
+          a.value = ir::ActMarkLine{players()};
+        } else {
+          a.value = ir::ActMarkLine{region()};
+        }
+        break;
+      case F::oline: a.value = ir::ActOline{region()}; break;
+      case F::clear: a.value = ir::ActClear{region()}; break;
+      case F::dribble: a.value = ir::ActDribble{region()}; break;
+      case F::tackle: a.value = ir::ActTackle{players()}; break;
+      case F::attention_to:
+        switch (sub) {
+          case 0: a.value = ir::ActAttentionTo{region()}; break;
+          case 1: a.value = ir::ActAttentionTo{ir::Object{ir::ObjBall{}, {}}}; break;
+          case 2: a.value = ir::ActAttentionTo{ir::Object{ir::ObjOppGoal{}, {}}}; break;
+          case 3: a.value = ir::ActAttentionTo{ir::Object{ir::ObjOwnGoal{}, {}}}; break;
+          default: a.value = ir::ActAttentionTo{ir::Object{player(), {}}}; break;
+        }
+        break;
+      case F::move_to_offside_line: a.value = ir::ActMoveToOffsideLine{decimal_value()}; break;
+      case F::seq: {
         ir::ActSeq seq;
         std::size_t n = nonempty_count("a `seq` action");
         for (std::size_t i = 0; i < n; ++i) seq.actions.push_back(action());
@@ -690,63 +656,60 @@ class Decoder {
       Decoder& d;
       std::size_t field;
       const ir::Condition& c;
-      ~Describe() { d.describe(field, kConditionNames[c.value.index()]); }
+      ~Describe() { d.describe(field, condition_name(c.value.index())); }
     } describe_on_return{*this, last_field(), c};
-    if (t >= spb::kCondPlayMode && t < spb::kCondPlayMode + spb::kPlayModes) {
-      c.value = ir::CondPlayMode{static_cast<ir::PlayMode>(t - spb::kCondPlayMode), {}};
-      return c;
-    }
-    if (t >= spb::kCondCompare && t < spb::kCondCompare + spb::kCompareSubjects * spb::kCompareOps) {
+    using F = syntax::FormId;
+    const std::optional<F> row = syntax::form_of_tag(syntax::Kind::condition, t);
+    if (!row) stop(diag::binary_bad_tag(at(tag_at), "condition", t));
+    if (syntax::emplace_empty(c.value, syntax::place_in_kind(*row))) return c;
+    const unsigned sub = t - syntax::binary_tag(*row);
+    auto comparison = [&] {
       ir::Comparison cmp;
-      cmp.op = static_cast<ir::CompareOp>((t - spb::kCondCompare) % spb::kCompareOps);
+      cmp.op = static_cast<ir::CompareOp>(sub);
       const std::size_t value_at = pos_;
       cmp.value.value = unzigzag(varint("a comparison value"));
-      const unsigned subject = (t - spb::kCondCompare) / spb::kCompareOps;
-      static constexpr std::string_view kSubjects[] = {"time", "our_goals", "opp_goals", "goal_diff"};
-      const std::int64_t min = limits::comparison_minimum(kSubjects[subject]);
+      const std::string_view subject = syntax::form(*row).head;
+      const std::int64_t min = limits::comparison_minimum(subject);
       if (cmp.value.value < min || cmp.value.value > limits::kMaxCount) {
-        bad(value_at, fmt::format("`{}` value", kSubjects[subject]),
+        bad(value_at, fmt::format("`{}` value", subject),
             fmt::format("{} is not in {}..{}", cmp.value.value, min, limits::kMaxCount));
       }
-      switch (subject) {
-        case 0: c.value = ir::CondTime{cmp}; break;
-        case 1: c.value = ir::CondOurGoals{cmp}; break;
-        case 2: c.value = ir::CondOppGoals{cmp}; break;
-        default: c.value = ir::CondGoalDiff{cmp}; break;
-      }
-      return c;
-    }
-    if ((t & ~3u) == spb::kCondPlayerPos) {
-      ir::CondPlayerPos ppos;
-      ppos.players = players();
-      if ((t & 1) != 0) ppos.min = player_count("`ppos :min`");
-      if ((t & 2) != 0) ppos.max = player_count("`ppos :max`");
-      ppos.region = region();
-      c.value = std::move(ppos);
-      return c;
-    }
+      return cmp;
+    };
     auto operands = [&] {
       std::vector<ir::Condition> cs;
       std::size_t n = nonempty_count("an `and`/`or` condition");
       for (std::size_t i = 0; i < n; ++i) cs.push_back(condition());
       return cs;
     };
-    switch (t) {
-      case spb::kCondTrue: c.value = ir::CondTrue{}; break;
-      case spb::kCondFalse: c.value = ir::CondFalse{}; break;
-      case spb::kCondAnd: c.value = ir::CondAnd{operands()}; break;
-      case spb::kCondOr: c.value = ir::CondOr{operands()}; break;
-      case spb::kCondNot: c.value = ir::CondNot{condition()}; break;
-      case spb::kCondBallPos: c.value = ir::CondBallPos{region()}; break;
-      case spb::kCondBallOwner: c.value = ir::CondBallOwner{players()}; break;
-      case spb::kCondCanShoot: c.value = ir::CondCanShoot{players()}; break;
-      case spb::kCondNearOffside: c.value = ir::CondNearOffsideLine{players()}; break;
-      case spb::kCondCanPassPl: {
+    switch (*row) {
+      case F::playm: c.value = ir::CondPlayMode{static_cast<ir::PlayMode>(sub), {}}; break;
+      case F::time: c.value = ir::CondTime{comparison()}; break;
+      case F::our_goals: c.value = ir::CondOurGoals{comparison()}; break;
+      case F::opp_goals: c.value = ir::CondOppGoals{comparison()}; break;
+      case F::goal_diff: c.value = ir::CondGoalDiff{comparison()}; break;
+      case F::ppos: {
+        ir::CondPlayerPos ppos;
+        ppos.players = players();
+        if ((sub & 1) != 0) ppos.min = player_count("`ppos :min`");
+        if ((sub & 2) != 0) ppos.max = player_count("`ppos :max`");
+        ppos.region = region();
+        c.value = std::move(ppos);
+        break;
+      }
+      case F::cond_and: c.value = ir::CondAnd{operands()}; break;
+      case F::cond_or: c.value = ir::CondOr{operands()}; break;
+      case F::cond_not: c.value = ir::CondNot{condition()}; break;
+      case F::bpos: c.value = ir::CondBallPos{region()}; break;
+      case F::bowner: c.value = ir::CondBallOwner{players()}; break;
+      case F::can_shoot: c.value = ir::CondCanShoot{players()}; break;
+      case F::near_offside_line: c.value = ir::CondNearOffsideLine{players()}; break;
+      case F::can_pass_pl: {
         ir::PlayerList from = players();
         c.value = ir::CondCanPassPlayer{std::move(from), players()};
         break;
       }
-      case spb::kCondCanPassReg: {
+      case F::can_pass_reg: {
         ir::PlayerList from = players();
         c.value = ir::CondCanPassRegion{std::move(from), region()};
         break;
@@ -776,15 +739,16 @@ class Decoder {
     const std::size_t start = pos_;
     std::uint64_t t = varint_after_comments(tr.comments, "a transition head");
     const auto kind = static_cast<unsigned>(t & 3u);
-    if (kind == 0) bad(start, "transition head", fmt::format("kind 0 in 0x{:x}", t));
+    const std::optional<syntax::FormId> row = syntax::form_of_tag(syntax::Kind::transition, kind);
+    if (!row) bad(start, "transition head", fmt::format("kind 0 in 0x{:x}", t));
     const std::uint64_t dirs = t >> spb::kTransDirectivesShift;
-    describe(last_field(), fmt::format("{}{}{}", kTransitionNames[kind - 1],
+    describe(last_field(), fmt::format("{}{}{}", syntax::form(*row).head,
                                        (t & spb::kTransHasCondition) != 0 ? ", condition" : "",
                                        dirs != 0 ? fmt::format(", {} directive(s)", dirs - 1) : ""));
     if (dirs > end_ - pos_ + 1) stop(diag::binary_truncated(at(start), "a transition's directives"));
     ir::Integer next;
     const std::size_t next_at = pos_;
-    if (kind == spb::kTransNext) next.value = id("a `nextStep` id");
+    if (*row == syntax::FormId::next_step) next.value = id("a `nextStep` id");
     next.range = span(next_at);
     std::optional<ir::Condition> c;
     std::optional<ir::DirectiveList> ds;
@@ -793,9 +757,9 @@ class Decoder {
       ds.emplace();
       for (std::uint64_t i = 0; i + 1 < dirs; ++i) ds->items.push_back(directive());
     }
-    switch (kind) {
-      case spb::kTransNext: tr.value = ir::NextStep{next, std::move(c), std::move(ds)}; break;
-      case spb::kTransFinish: tr.value = ir::Finish{std::move(c), std::move(ds)}; break;
+    switch (*row) {
+      case syntax::FormId::next_step: tr.value = ir::NextStep{next, std::move(c), std::move(ds)}; break;
+      case syntax::FormId::finish: tr.value = ir::Finish{std::move(c), std::move(ds)}; break;
       default: tr.value = ir::Abort{std::move(c), std::move(ds)}; break;
     }
     tr.range = span(start);
@@ -893,8 +857,7 @@ class Decoder {
   bool have_strings_ = false;
   bool have_setplays_ = false;
   std::vector<std::string> strings_;
-  std::vector<BinaryField>* trace_;
-  unsigned trace_depth_ = 0;
+  Trace trace_;
   std::size_t crc_at_ = 0;
   std::uint32_t crc_ = 0;
 };

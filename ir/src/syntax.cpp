@@ -39,15 +39,6 @@ struct VariantOf<Kind::transition> {
   using type = decltype(ir::Transition::value);
 };
 
-constexpr std::size_t place_in_kind(FormId id) {
-  std::size_t place = 0;
-  for (const Form& f : kForms) {
-    if (f.id == id) return place;
-    if (f.kind == form(id).kind) ++place;
-  }
-  return place;
-}
-
 template <Kind K, typename T>
 constexpr bool is_alternative(std::size_t index) {
   using V = typename VariantOf<K>::type;
@@ -98,6 +89,37 @@ constexpr bool xml_keys_last() {
   return true;
 }
 static_assert(xml_keys_last());
+
+// --- the canonical writer's key order (forms.def's SETPLAY_WRITE_ORDER)
+struct WriteOrder {
+  FormId id;
+  std::span<const std::string_view> keys;
+};
+#define SETPLAY_WRITE_ORDER(id, ...) constexpr std::string_view id##_write_order[] = {__VA_ARGS__};
+#include "setplay/syntax/forms.def"
+#undef SETPLAY_WRITE_ORDER
+constexpr WriteOrder kWriteOrders[] = {
+#define SETPLAY_WRITE_ORDER(id, ...) {FormId::id, id##_write_order},
+#include "setplay/syntax/forms.def"
+#undef SETPLAY_WRITE_ORDER
+    {FormId::setplay, {}},  // the end (a row may have no order of its own)
+};
+constexpr std::span<const WriteOrder> write_orders() { return std::span(kWriteOrders).first(std::size(kWriteOrders) - 1); }
+
+// Each order lists every key of its row once, and nothing else.
+constexpr bool orders_are_permutations() {
+  for (const WriteOrder& o : write_orders()) {
+    const auto all = form(o.id).keys;
+    if (o.keys.size() != all.size()) return false;
+    for (const Key& k : all) {
+      std::size_t seen = 0;
+      for (std::string_view name : o.keys) seen += name == k.name ? 1 : 0;
+      if (seen != 1) return false;
+    }
+  }
+  return true;
+}
+static_assert(orders_are_permutations(), "forms.def: a SETPLAY_WRITE_ORDER does not list each key of its row once");
 
 template <Syntax S>
 std::span<const std::string_view> heads_in(Kind kind) {
@@ -158,6 +180,17 @@ Kind kind_of_head(std::string_view head, Syntax s) {
     if (head_fits(kind, s, head)) return kind;
   }
   return Kind::none;
+}
+
+std::size_t write_rank(FormId id, std::string_view name) {
+  for (const WriteOrder& o : write_orders()) {
+    if (o.id != id) continue;
+    for (std::size_t i = 0; i < o.keys.size(); ++i) {
+      if (o.keys[i] == name) return i;
+    }
+    return o.keys.size();
+  }
+  return key_index(id, name).value_or(form(id).keys.size());
 }
 
 std::optional<FormId> find(Kind kind, Syntax s, std::string_view head) {

@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <span>
 #include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "setplay/syntax/empty_forms.hpp"
+#include "setplay/syntax/forms.hpp"
 
 namespace setplay::testing {
 
@@ -66,9 +71,29 @@ double any_number(Random& rng) {
 
 double non_negative(Random& rng) { return std::abs(any_number(rng)); }
 
+// The vocabulary is the language table's: a form is drawn by its row, and a
+// row without arguments (`shoot`, `true`) needs no code here.
+constexpr auto kActionForms = syntax::own_ids<syntax::Kind::action>();
+constexpr auto kConditionForms = syntax::own_ids<syntax::Kind::condition>();
+
+constexpr std::size_t place_of(std::span<const syntax::FormId> ids, syntax::FormId id) {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] == id) return i;
+  }
+  return ids.size();
+}
+// `seq` nests actions, the last row; it is left out deep down.
+static_assert(place_of(kActionForms, syntax::FormId::seq) + 1 == kActionForms.size());
+// and, or, not stand before the leaf conditions; true and false are rarer.
+constexpr std::size_t kFirstLeafCondition = place_of(kConditionForms, syntax::FormId::playm);
+static_assert(place_of(kConditionForms, syntax::FormId::cond_not) + 1 == kFirstLeafCondition);
+static_assert(place_of(kConditionForms, syntax::FormId::cond_false) == 1);
+
 class Generator {
  public:
   Generator(std::uint64_t seed, const GeneratorOptions& options) : rng_(seed), options_(options) {}
+
+  ir::Setplay one(std::size_t index) { return setplay(index); }
 
   ir::Playbook playbook() {
     ir::Playbook book;
@@ -266,10 +291,12 @@ class Generator {
   ir::Action action(std::size_t depth) {
     ir::Action a;
     a.comments = comments(8);
-    std::size_t kind = rng_.below(depth >= 2 ? 16 : 17);
-    switch (kind) {
-      case 0: a.value = ir::ActPos{region(depth)}; break;
-      case 1: {
+    const std::size_t kind = rng_.below(depth >= 2 ? kActionForms.size() - 1 : kActionForms.size());
+    if (syntax::emplace_empty(a.value, kind)) return a;
+    using F = syntax::FormId;
+    switch (kActionForms[kind]) {
+      case F::pos: a.value = ir::ActPos{region(depth)}; break;
+      case F::bto: {
         ir::ActBto bto;
         if (rng_.chance(50)) {
           bto.target = region(depth);
@@ -280,8 +307,8 @@ class Generator {
         a.value = std::move(bto);
         break;
       }
-      case 2: a.value = ir::ActMark{players()}; break;
-      case 3: {
+      case F::mark: a.value = ir::ActMark{players()}; break;
+      case F::markl: {
         ir::ActMarkLine m;
         if (rng_.chance(50)) {
           m.target = players();
@@ -291,17 +318,11 @@ class Generator {
         a.value = std::move(m);
         break;
       }
-      case 4: a.value = ir::ActOline{region(depth)}; break;
-      case 5: a.value = ir::ActClear{region(depth)}; break;
-      case 6: a.value = ir::ActDribble{region(depth)}; break;
-      case 7: a.value = ir::ActShoot{}; break;
-      case 8: a.value = ir::ActHold{}; break;
-      case 9: a.value = ir::ActIntercept{}; break;
-      case 10: a.value = ir::ActStop{}; break;
-      case 11: a.value = ir::ActMarkGoal{}; break;
-      case 12: a.value = ir::ActReceiveBall{}; break;
-      case 13: a.value = ir::ActTackle{players()}; break;
-      case 14: {
+      case F::oline: a.value = ir::ActOline{region(depth)}; break;
+      case F::clear: a.value = ir::ActClear{region(depth)}; break;
+      case F::dribble: a.value = ir::ActDribble{region(depth)}; break;
+      case F::tackle: a.value = ir::ActTackle{players()}; break;
+      case F::attention_to: {
         ir::ActAttentionTo att;
         if (rng_.chance(50)) {
           att.target = region(depth);
@@ -311,13 +332,16 @@ class Generator {
         a.value = std::move(att);
         break;
       }
-      case 15: a.value = ir::ActMoveToOffsideLine{decimal(any_number(rng_))}; break;
-      default: {
+      case F::move_to_offside_line: a.value = ir::ActMoveToOffsideLine{decimal(any_number(rng_))}; break;
+      case F::seq: {
         ir::ActSeq seq;
         std::size_t n = 1 + rng_.below(2);
         for (std::size_t i = 0; i < n; ++i) seq.actions.push_back(action(depth + 1));
         a.value = std::move(seq);
+        break;
       }
+      default: throw std::logic_error(fmt::format("ir_generator: no arguments for the action `{}`",
+                                                  syntax::form(kActionForms[kind]).head));
     }
     return a;
   }
@@ -336,23 +360,24 @@ class Generator {
     ir::Condition c;
     c.comments = comments(8);
     bool leaf = depth >= options_.max_depth;
-    std::size_t kind = leaf ? 5 + rng_.below(12) : rng_.below(17);
-    if (kind < 2 && rng_.chance(50)) kind = 5;  // constants are rare in real plays
+    const std::size_t rows = kConditionForms.size();
+    std::size_t kind = leaf ? kFirstLeafCondition + rng_.below(rows - kFirstLeafCondition) : rng_.below(rows);
+    if (kind < 2 && rng_.chance(50)) kind = kFirstLeafCondition;  // constants are rare in real plays
     auto operands = [&] {
       std::vector<ir::Condition> cs;
       std::size_t n = 1 + rng_.below(2);
       for (std::size_t i = 0; i < n; ++i) cs.push_back(condition(depth + 1));
       return cs;
     };
-    switch (kind) {
-      case 0: c.value = ir::CondTrue{}; break;
-      case 1: c.value = ir::CondFalse{}; break;
-      case 2: c.value = ir::CondAnd{operands()}; break;
-      case 3: c.value = ir::CondOr{operands()}; break;
-      case 4: c.value = ir::CondNot{condition(depth + 1)}; break;
-      case 5: c.value = ir::CondPlayMode{static_cast<ir::PlayMode>(rng_.below(ir::kPlayModeCount)), {}}; break;
-      case 6: c.value = ir::CondBallPos{region(depth)}; break;
-      case 7: {
+    if (syntax::emplace_empty(c.value, kind)) return c;
+    using F = syntax::FormId;
+    switch (kConditionForms[kind]) {
+      case F::cond_and: c.value = ir::CondAnd{operands()}; break;
+      case F::cond_or: c.value = ir::CondOr{operands()}; break;
+      case F::cond_not: c.value = ir::CondNot{condition(depth + 1)}; break;
+      case F::playm: c.value = ir::CondPlayMode{static_cast<ir::PlayMode>(rng_.below(ir::kPlayModeCount)), {}}; break;
+      case F::bpos: c.value = ir::CondBallPos{region(depth)}; break;
+      case F::ppos: {
         ir::CondPlayerPos ppos;
         ppos.players = players();
         std::int64_t lo = rng_.between(0, 5);
@@ -362,15 +387,17 @@ class Generator {
         c.value = std::move(ppos);
         break;
       }
-      case 8: c.value = ir::CondBallOwner{players()}; break;
-      case 9: c.value = ir::CondCanShoot{players()}; break;
-      case 10: c.value = ir::CondCanPassPlayer{players(), players()}; break;
-      case 11: c.value = ir::CondCanPassRegion{players(), region(depth)}; break;
-      case 12: c.value = ir::CondNearOffsideLine{players()}; break;
-      case 13: c.value = ir::CondTime{comparison(false)}; break;
-      case 14: c.value = ir::CondOurGoals{comparison(false)}; break;
-      case 15: c.value = ir::CondOppGoals{comparison(false)}; break;
-      default: c.value = ir::CondGoalDiff{comparison(true)}; break;
+      case F::bowner: c.value = ir::CondBallOwner{players()}; break;
+      case F::can_shoot: c.value = ir::CondCanShoot{players()}; break;
+      case F::can_pass_pl: c.value = ir::CondCanPassPlayer{players(), players()}; break;
+      case F::can_pass_reg: c.value = ir::CondCanPassRegion{players(), region(depth)}; break;
+      case F::near_offside_line: c.value = ir::CondNearOffsideLine{players()}; break;
+      case F::time: c.value = ir::CondTime{comparison(false)}; break;
+      case F::our_goals: c.value = ir::CondOurGoals{comparison(false)}; break;
+      case F::opp_goals: c.value = ir::CondOppGoals{comparison(false)}; break;
+      case F::goal_diff: c.value = ir::CondGoalDiff{comparison(true)}; break;
+      default: throw std::logic_error(fmt::format("ir_generator: no arguments for the condition `{}`",
+                                                  syntax::form(kConditionForms[kind]).head));
     }
     return c;
   }
@@ -523,6 +550,11 @@ class Generator {
 
 ir::Playbook generate_playbook(std::uint64_t seed, const GeneratorOptions& options) {
   return Generator(seed, options).playbook();
+}
+
+ir::Setplay generate_setplay(std::uint64_t seed, std::size_t index, const GeneratorOptions& options) {
+  // A stream of its own per setplay: setplay i does not depend on the others.
+  return Generator(seed * 0x9E3779B97F4A7C15ull + index, options).one(index);
 }
 
 }  // namespace setplay::testing

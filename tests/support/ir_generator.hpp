@@ -34,6 +34,10 @@ struct GeneratorOptions {
 
 ir::Playbook generate_playbook(std::uint64_t seed, const GeneratorOptions& options = {});
 
+// Setplay `index` of an endless playbook (the benchmarks grow one to a size):
+// its name ends in `index`, so that the setplays of one seed never clash.
+ir::Setplay generate_setplay(std::uint64_t seed, std::size_t index, const GeneratorOptions& options = {});
+
 // Which alternative of which IR variant, which optional field and which enum
 // value a playbook uses: "Condition=CondAnd", "Arc.radius_small", "Team=opp".
 // Coverage tests compare it with all_constructs().

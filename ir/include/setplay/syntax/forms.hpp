@@ -97,6 +97,32 @@ constexpr std::span<const Key> keys(FormId id, Syntax s = Syntax::sexpr) {
 }
 constexpr std::span<const Key> xml_keys(FormId id) { return keys(id, Syntax::xml); }
 
+// A row's place among the rows of its kind: for the actions, conditions and
+// transitions, its IR variant alternative.
+constexpr std::size_t place_in_kind(FormId id) {
+  std::size_t place = 0;
+  for (const Form& f : kForms) {
+    if (f.id == id) return place;
+    if (f.kind == form(id).kind) ++place;
+  }
+  return place;
+}
+
+// The index of the key `name` among a row's keys (XML keys included).
+constexpr std::optional<std::size_t> key_index(FormId id, std::string_view name) {
+  std::span<const Key> all = form(id).keys;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+// Where the canonical writer puts a row's key among the others (lower
+// first): the row's own key order unless forms.def's SETPLAY_WRITE_ORDER
+// gives another.
+// A name that is no key of the row goes last.
+std::size_t write_rank(FormId id, std::string_view name);
+
 // The rows a catalogue holds besides its own: a region may be a point; a
 // participant, or an attention object, may be a player reference.
 constexpr bool in_catalogue(Kind catalogue, Kind row) {
@@ -154,6 +180,18 @@ constexpr auto own_heads() {
   std::size_t i = 0;
   for (const Form& f : kForms) {
     if (f.kind == K) out[i++] = f.head;
+  }
+  return out;
+}
+
+// The rows of one kind in row order (see own_heads).
+template <Kind K>
+constexpr auto own_ids() {
+  constexpr std::size_t n = own_heads<K>().size();
+  std::array<FormId, n> out{};
+  std::size_t i = 0;
+  for (const Form& f : kForms) {
+    if (f.kind == K) out[i++] = f.id;
   }
   return out;
 }
