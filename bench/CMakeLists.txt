@@ -2,8 +2,14 @@
 # comparison against tinyxml2 and pugixml and the Google Benchmark suite are
 # skipped (not failed) where those libraries are missing, so a plain configure
 # always works. run_bench.sh (docs/performance.md) runs all of it.
-add_library(setplay_bench_generator STATIC generator.cpp form_tree.cpp)
+# The generated inputs come from tests/support's IR generator and the
+# library's writers (generator.hpp).
+if(NOT TARGET setplay_irgen)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/support)
+endif()
+add_library(setplay_bench_generator STATIC generator.cpp)
 target_include_directories(setplay_bench_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(setplay_bench_generator PRIVATE setplay_irgen setplay::backends)
 setplay_warnings(setplay_bench_generator)
 
 add_executable(setplay-gen gen_playbook.cpp)
@@ -16,9 +22,6 @@ setplay_warnings(setplay-measure)
 
 # The state-diagram shapes that made `dot` slow (issue 19), for bench_dot.py;
 # the playbook shape comes from the IR generator of tests/support.
-if(NOT TARGET setplay_irgen)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/support)
-endif()
 add_executable(setplay-graph-shapes graph_shapes.cpp)
 target_link_libraries(setplay-graph-shapes PRIVATE setplay_irgen setplay::backends fmt::fmt)
 setplay_warnings(setplay-graph-shapes)

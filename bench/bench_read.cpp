@@ -42,7 +42,7 @@ struct Input {
 };
 
 // Empty if `text` reads and checks without an error, else the first error.
-// Warnings are allowed: the generator predates the SP11xx warning rules, and a
+// Warnings are allowed: the IR generator makes valid, not tidy, plays, and a
 // warning does not change what the reader has to do.
 std::string verify_sexpr(const std::string& text, std::size_t expected_setplays) {
   setplay::SourceManager sources;

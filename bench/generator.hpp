@@ -1,7 +1,9 @@
-// Deterministic generator of large, valid playbooks for the benchmarks.
-// The same seed gives the same bytes on every platform: the generator uses its
-// own PRNG and integer arithmetic only (no <random> distributions, no
-// floating-point formatting).
+// The benchmarks' input: playbooks of a given size, grown setplay by setplay
+// from the seeded IR generator of tests/support and written by the library's
+// own writers, so that the benchmarks read what `setplaytool fmt` and
+// `convert --to xml` write and need no copy of the language. The same seed
+// gives the same bytes on every platform (the generator's own PRNG, integer
+// arithmetic, the writers' shortest round-trip numbers).
 #pragma once
 
 #include <cstddef>
@@ -11,8 +13,8 @@
 namespace setplay::bench {
 
 struct GeneratedPlaybook {
-  std::string sexpr;  // the playbook in the Setplay language
-  std::string xml;    // the same content as element-per-form "simple XML"
+  std::string sexpr;  // the canonical s-expression text
+  std::string xml;    // the same playbook in the XML syntax
   std::size_t setplays = 0;
 };
 

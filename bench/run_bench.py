@@ -227,8 +227,7 @@ def make_inputs(tools, sizes, work):
         log(f"generating {name} (seed {SEED})")
         checked([tools["gen"], "--seed", SEED, "--size", f"{mib}M", "-o", sexpr], "setplay-gen")
         # The XML form is setplaytool's XML syntax (docs/xml-format.md), which
-        # the XML reader accepts too; `setplay-gen --xml` writes a namespace-less
-        # variant of it for the in-memory benchmark only.
+        # `setplay-gen --xml` writes too (the library's XML writer).
         checked([tools["setplaytool"], "convert", "--to", "xml", "-o", xml, sexpr], "convert --to xml")
         inputs[name] = {"sexpr": sexpr, "xml": xml}
     # The same seed gives the same bytes: checked on the smallest size.
@@ -493,8 +492,8 @@ def report(args, info, inputs, notes, rows, gbench, have_pugixml, elapsed):
         else:
             p("A second view without process start-up or file I/O: `read/setplay` is `setplay::read_buffer` "
               "(the reader only, no semantic checks) on the s-expression form; `read/tinyxml2` and "
-              "`read/pugixml` parse into a DOM the XML that `setplay-gen --xml` writes (the same playbook in a "
-              "namespace-less variant of the XML syntax, a little smaller). MiB/s per CPU time, as Google Benchmark "
+              "`read/pugixml` parse into a DOM the XML that `setplay-gen --xml` writes (the same playbook in the "
+              "XML syntax, as `convert --to xml` writes it). MiB/s per CPU time, as Google Benchmark "
               "reports it.")
             p()
             p("| benchmark | input | MiB/s |")
