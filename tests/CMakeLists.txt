@@ -142,3 +142,6 @@ add_test(NAME runtime/simulate COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOUR
 add_test(NAME runtime/replay-chromium COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/runtime/replay_chromium_test.py
                                               $<TARGET_FILE:setplaytool> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(runtime/replay-chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# --- the original library's parser as an oracle (issue 17, docs/compat.md) ----
+add_subdirectory(compat)
