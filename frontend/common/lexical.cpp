@@ -18,4 +18,12 @@ bool is_setplay_name(std::string_view s) { return whole(grammar::name, s); }
 
 bool is_setplay_number(std::string_view s) { return whole(grammar::number, s); }
 
+bool is_version_token(std::string_view s) {
+  if (s.empty() || s.front() == ':') return false;
+  for (char c : s) {
+    if (!is_version_char(c)) return false;
+  }
+  return true;
+}
+
 }  // namespace setplay::lexical

@@ -12,5 +12,10 @@ namespace setplay::lexical {
 bool is_setplay_name(std::string_view s);
 // Optional sign, digits, optional fraction, optional exponent.
 bool is_setplay_number(std::string_view s);
+// A `:version` value: printable ASCII without blanks, `(`, `)` or `;`, not
+// starting with `:`. The original library takes any non-blank token there
+// (`2.1-beta`, docs/language-decisions.md).
+constexpr bool is_version_char(char c) { return c > ' ' && c < 127 && c != '(' && c != ')' && c != ';'; }
+bool is_version_token(std::string_view s);
 
 }  // namespace setplay::lexical

@@ -18,7 +18,12 @@ inline constexpr std::int64_t kMaxId = std::numeric_limits<std::int32_t>::max();
 inline constexpr std::int64_t kMaxPlayerCount = 11;
 // The values of time, our_goals, opp_goals and goal_diff.
 inline constexpr std::int64_t kMaxCount = std::numeric_limits<std::int32_t>::max();
-// The smallest of them; only goal_diff may be negative.
-constexpr std::int64_t comparison_minimum(std::string_view head) { return head == "goal_diff" ? -kMaxCount : 0; }
+// The smallest value a comparison may be written with. The original library
+// reads any `int` there, so `(time > -1)` is legal for every subject
+// (docs/language-decisions.md); the semantic pass warns where a negative
+// value makes the comparison constant (SP1114, SP1117).
+constexpr std::int64_t comparison_minimum(std::string_view /*head*/) {
+  return std::numeric_limits<std::int32_t>::min();
+}
 
 }  // namespace setplay::limits

@@ -9,6 +9,7 @@
 #include <boost/spirit/home/x3.hpp>
 #include <fmt/format.h>
 
+#include "../common/lexical.hpp"
 #include "../common/lexical_grammar.hpp"
 
 namespace setplay::sexpr {
@@ -174,6 +175,11 @@ Token Lexer::next() {
     std::size_t begin = pos_;
     if (pos_ >= text_.size()) return make(TokenKind::eof, pos_, pos_);
     char c = text_[pos_];
+    // `:version 2.1-beta`: the original library takes any non-blank token there.
+    if (after_version_key_ && c != ':' && lexical::is_version_char(c)) {
+      while (pos_ < text_.size() && lexical::is_version_char(text_[pos_])) ++pos_;
+      return make(TokenKind::name, begin, pos_);
+    }
     if (c == '(') {
       if (after_comment_key_) return lex_free_text(pos_);
       ++pos_;
@@ -251,6 +257,7 @@ Token Lexer::next() {
     return make(TokenKind::error, begin, pos_);
   }();
   after_comment_key_ = t.kind == TokenKind::keyword && t.text == "comment";
+  after_version_key_ = t.kind == TokenKind::keyword && t.text == "version";
   t.comments = std::move(leading.comments);
   t.first_comment = leading.first_comment;
   t.prev_end = prev_end_;

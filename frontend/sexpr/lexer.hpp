@@ -35,6 +35,7 @@ class Lexer {
   bool token_on_line_ = false;     // a token already started on the current line
   std::uint32_t prev_end_ = 0;
   bool after_comment_key_ = false; // the previous token was `:comment`
+  bool after_version_key_ = false; // the previous token was `:version`
   bool unterminated_text_ = false;
 };
 

@@ -81,10 +81,10 @@ std::optional<ir::Setplay> Reader::setplay(const XMLElement* e) {
       }
       case 3: {
         std::string_view text = trim_xml_space(a->Value());
-        if (is_setplay_name(text) || is_setplay_number(text)) {
+        if (lexical::is_version_token(text)) {
           sp.version = std::string(text);
         } else {
-          report(diag::wrong_value_kind(loc_value(e, a), "a version token (a name or a number)",
+          report(diag::wrong_value_kind(loc_value(e, a), "a version token (no blanks or parentheses)",
                                         fmt::format("`{}`", text)));
         }
         break;

@@ -3,6 +3,8 @@
 // `:abortCond` is left alone: a setplay that never aborts is fine.
 #include <optional>
 #include <string>
+#include <string_view>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -12,6 +14,28 @@
 namespace setplay::sema {
 
 namespace {
+
+// `(time OP V)`, `our_goals`, `opp_goals` with V < 0 (legal: the original
+// library reads any integer): the value it always has, or nothing.
+template <typename T>
+constexpr bool kNeverNegative =
+    std::is_same_v<T, ir::CondTime> || std::is_same_v<T, ir::CondOurGoals> || std::is_same_v<T, ir::CondOppGoals>;
+
+template <typename T>
+std::optional<bool> constant_comparison(const T& c) {
+  if constexpr (kNeverNegative<T>) {
+    if (c.value.value >= 0) return std::nullopt;
+    return c.op == ir::CompareOp::gt || c.op == ir::CompareOp::ge || c.op == ir::CompareOp::ne;
+  } else {
+    (void)c;
+    return std::nullopt;
+  }
+}
+
+std::string_view subject(const ir::Condition& c) {
+  if (std::holds_alternative<ir::CondTime>(c.value)) return "time";
+  return std::holds_alternative<ir::CondOurGoals>(c.value) ? "our_goals" : "opp_goals";
+}
 
 // Why `c` never holds, or nothing if it may.
 std::optional<std::string> never(const ir::Condition& c) {
@@ -41,9 +65,35 @@ std::optional<std::string> never(const ir::Condition& c) {
                  }
                  return "none of the `or` operands can hold";
                },
-               [](const auto&) -> std::optional<std::string> { return std::nullopt; }},
+               [&](const auto& x) -> std::optional<std::string> {
+                 if (constant_comparison(x) == false) {
+                   return fmt::format("`{}` is never negative", subject(c));
+                 }
+                 return std::nullopt;
+               }},
       c.value);
 }
+
+// Comparisons that always hold: reported wherever they stand (in `:abortCond`
+// one aborts the setplay at once).
+class AlwaysTrueComparisons : public Walker {
+ public:
+  explicit AlwaysTrueComparisons(const Context& cx) : cx_(cx) {}
+
+ private:
+  void on_condition(const ir::Condition& c) override {
+    ir::visit(
+        [&](const auto& x) {
+          if constexpr (kNeverNegative<std::decay_t<decltype(x)>>) {
+            if (constant_comparison(x) == true) {
+              cx_.report(diag::comparison_always_holds(cx_.at(c.range), subject(c), x.value.value));
+            }
+          }
+        },
+        c.value);
+  }
+  const Context& cx_;
+};
 
 void check(const Context& cx, const std::optional<ir::Condition>& c) {
   if (!c) return;
@@ -53,6 +103,7 @@ void check(const Context& cx, const std::optional<ir::Condition>& c) {
 }  // namespace
 
 void check_conditions(const Context& cx, const ir::Setplay& sp) {
+  AlwaysTrueComparisons(cx).walk(sp);
   for (const ir::Step& step : sp.steps) {
     check(cx, step.condition);
     for (const ir::Transition& t : step.transitions) {
