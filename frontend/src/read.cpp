@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "../common/libsetplay_spelling.hpp"
 #include "../sexpr/parser.hpp"
 #include "../xml/reader.hpp"
 
@@ -22,7 +23,9 @@ namespace setplay {
 ir::Playbook read_sexpr(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
                         const ReadOptions& options) {
   sexpr::Parser parser(sources.file(file).text(), file, diagnostics, options);
-  return parser.playbook();
+  ir::Playbook book = parser.playbook();
+  for (ir::Setplay& sp : book.setplays) lexical::note_libsetplay_spelling(sources.file(file).text(), sp);
+  return book;
 }
 
 InputFormat detect_format(std::string_view text) {
@@ -81,7 +84,10 @@ ir::Comments read_source_each(const SourceManager& sources, FileId file, Diagnos
   InputFormat format = options.format.value_or(detect_format(sources.file(file).text()));
   if (format == InputFormat::sexpr) {
     sexpr::Parser parser(sources.file(file).text(), file, diagnostics, options);
-    return parser.each_setplay(handle);
+    return parser.each_setplay([&](ir::Setplay&& sp) {
+      lexical::note_libsetplay_spelling(sources.file(file).text(), sp);
+      handle(std::move(sp));
+    });
   }
   if (format == InputFormat::xml) return xml::read_xml_each(sources, file, diagnostics, handle, options);
   ir::Playbook book = read_binary(sources, file, diagnostics);

@@ -53,10 +53,31 @@ void check_compat(const Context& cx, const ir::Setplay& sp) {
         cx.report(diag::compat_space_before_paren(cx.at(note.range)));
         break;
       case ir::SpellingNote::Kind::space_after_paren:
-        break;  // the library reads `( step`
+        cx.report(diag::compat_space_after_paren(cx.at(note.range)));
+        break;
+      case ir::SpellingNote::Kind::line_join:
+        cx.report(diag::compat_line_join(cx.at(note.range), note.form));
+        break;
+      case ir::SpellingNote::Kind::version_line_end:
+        cx.report(diag::compat_version_line_end(cx.at(note.range), sp.version.value_or("")));
+        break;
+      case ir::SpellingNote::Kind::region_close_space:
+        cx.report(diag::compat_region_close_space(cx.at(note.range), note.form));
+        break;
+      case ir::SpellingNote::Kind::plus_sign:
+        cx.report(diag::compat_plus_sign(cx.at(note.range), note.form));
+        break;
+      case ir::SpellingNote::Kind::unsigned_spelling:
+        cx.report(diag::compat_unsigned_spelling(cx.at(note.range), note.form));
+        break;
     }
   }
-  if (first_comment != nullptr) {
+  // Comments before the setplay belong to it, but the reader notes only those inside.
+  if (first_comment == nullptr && !sp.comments.empty()) {
+    cx.report(diag::compat_line_comment(cx.at({sp.range.begin, sp.range.begin + 1}))
+                  .note(Location{}, fmt::format("{} comment line(s) stand before setplay `{}`", sp.comments.size(), sp.name)));
+  } else if (first_comment != nullptr) {
+    comments += sp.comments.size();
     auto d = diag::compat_line_comment(cx.at(first_comment->range));
     if (comments > 1) d.note(Location{}, fmt::format("{} more comments in setplay `{}`", comments - 1, sp.name));
     cx.report(std::move(d));
@@ -72,6 +93,22 @@ void check_compat(const Context& cx, const ir::Setplay& sp) {
       if (a != b && a->name.size() < b->name.size() && b->name.compare(0, a->name.size(), a->name) == 0) {
         cx.report(diag::compat_role_prefix(cx.at(a->range), a->name, b->name).note(cx.at(b->range), "declared here"));
       }
+    }
+  }
+  if (sp.comment && sp.comment->text.find(')') != std::string::npos) {
+    cx.report(diag::compat_comment_paren(cx.at(sp.comment->range)));
+  }
+  for (const ir::Parameter& p : sp.parameters) {
+    if (p.type == ir::ParamType::point) cx.report(diag::compat_point_parameter(cx.at(p.range), p.name));
+  }
+  // Step ids are `unsigned short` in the library.
+  auto wraps = [&](const ir::Integer& id) {
+    if (id.value > 65535) cx.report(diag::compat_step_id_wraps(cx.at(id.range), id.value, id.value % 65536));
+  };
+  for (const ir::Step& step : sp.steps) {
+    wraps(step.id);
+    for (const ir::Transition& t : step.transitions) {
+      if (const auto* next = std::get_if<ir::NextStep>(&t.value)) wraps(next->step);
     }
   }
   ConstructChecker(cx).walk(sp);

@@ -329,10 +329,16 @@ struct SpellingNote {
     line_comment,      // a `;` comment
     space_after_paren, // `( step ...`
     space_before_paren,  // `(player :team our :number 6 )`
+    // Found by the original library's spelling scan (frontend/common/libsetplay_spelling.cpp):
+    line_join,           // a line break between two word characters: the library joins lines
+    version_line_end,    // `:version V` ends a line and the next starts at column 1
+    region_close_space,  // blank before the `)` of `(rec|triang :points (list ...))`
+    plus_sign,           // `:id +18`: the library's unsigned integers take no sign
+    unsigned_spelling,   // `:waitTime 2.5`, `1e1`: the library wants digits only
   };
   Kind kind;
   SourceRange range;
-  std::string form;  // the form's head (key order) or the keyword (list omitted)
+  std::string form;  // the form's head (key order), the keyword (list omitted, plus sign, unsigned spelling)
 };
 
 struct Setplay {
