@@ -3,6 +3,8 @@
 // When any input has errors nothing is written; -o replaces OUT atomically.
 #include <iostream>
 
+#include "dialect.hpp"
+#include "setplay/backends/libsetplay_writer.hpp"
 #include "atomic_write.hpp"
 #include "common.hpp"
 #include "inputs.hpp"
@@ -29,7 +31,7 @@ std::optional<InputFormat> format_named(const std::string& name) {
 
 int run_convert(int argc, char** argv) {
   CommonOptions common;
-  std::string to, from, output = "-", setplay_name;
+  std::string to, from, output = "-", setplay_name, dialect;
   bool strip = false;
   WriteOptions write;
   po::options_description options("convert options");
@@ -41,7 +43,8 @@ int run_convert(int argc, char** argv) {
       ("strip", po::bool_switch(&strip), "with --to binary: drop comments, `:comment` text and names")
       ("output,o", po::value(&output)->value_name("FILE"), "write to FILE, atomically (default `-`: standard output)")
       ("break-links", po::bool_switch(&write.break_links), kBreakLinksHelp)
-      ("setplay", po::value(&setplay_name)->value_name("NAME"), "with --to promela: the setplay to model");
+      ("setplay", po::value(&setplay_name)->value_name("NAME"), "with --to promela: the setplay to model")
+      ("dialect", po::value(&dialect)->value_name("libsetplay"), kDialectHelp);
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("convert", "convert --to sexpr|xml|binary|dot|promela [options] PATH...", argc, argv, options,
                                     positional);
@@ -57,6 +60,12 @@ int run_convert(int argc, char** argv) {
               << (to.empty() ? "give what to write: `--to sexpr`, `xml`, `binary` or `dot`"
                              : "--to must be sexpr, xml, binary or dot")
               << '\n';
+    return kUsageOrIo;
+  }
+  const auto sexpr_options = sexpr_dialect("convert", dialect);
+  if (!sexpr_options) return kUsageOrIo;
+  if (!dialect.empty() && (*target != InputFormat::sexpr || to_dot)) {
+    std::cerr << "setplaytool convert: error: --dialect only applies to --to sexpr\n";
     return kUsageOrIo;
   }
   if (strip && *target != InputFormat::binary) {
@@ -84,6 +93,9 @@ int run_convert(int argc, char** argv) {
   if (!inputs.io_failed && !diagnostics.has_errors() && *target == InputFormat::xml) {
     for (const Input& in : inputs.files) check_xml(in.playbook, diagnostics);
   }
+  if (!inputs.io_failed && !diagnostics.has_errors() && sexpr_options->libsetplay) {
+    for (const Input& in : inputs.files) check_libsetplay(in.playbook, diagnostics);
+  }
   printer.flush(diagnostics, sources);
   if (inputs.io_failed || diagnostics.has_errors()) {
     printer.summary(diagnostics);
@@ -103,7 +115,7 @@ int run_convert(int argc, char** argv) {
     }
     text = std::move(*bytes);
   } else {
-    text = *target == InputFormat::xml ? write_xml(book) : write_sexpr(book);
+    text = *target == InputFormat::xml ? write_xml(book) : write_sexpr(book, *sexpr_options);
   }
   if (output == "-") {
     std::cout << text;

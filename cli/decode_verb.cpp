@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "binary_inputs.hpp"
+#include "dialect.hpp"
+#include "setplay/backends/libsetplay_writer.hpp"
 #include "inputs.hpp"
 #include "setplay/backends/sexpr_writer.hpp"
 #include "setplay/frontend/read_binary.hpp"
@@ -12,14 +14,18 @@ namespace setplay::cli {
 
 int run_decode(int argc, char** argv) {
   CommonOptions common;
+  std::string dialect;
   po::options_description options("decode options");
   po::positional_options_description positional;
+  options.add_options()("dialect", po::value(&dialect)->value_name("libsetplay"), kDialectHelp);
   add_common_options(options, positional, common);
   if (int code = parse_verb_options("decode", "decode [options] FILE.spb...", argc, argv, options, positional);
       code >= 0) {
     return code;
   }
   if (int code = check_common_usage("decode", common); code >= 0) return code;
+  const auto sexpr_options = sexpr_dialect("decode", dialect);
+  if (!sexpr_options) return kUsageOrIo;
 
   DiagnosticPrinter printer(common);
   SourceManager sources;
@@ -27,7 +33,11 @@ int run_decode(int argc, char** argv) {
   auto files = load_binaries(common.paths, sources, diagnostics);
   std::string text;
   if (files) {
-    for (FileId file : *files) text += write_sexpr(read_binary(sources, file, diagnostics));
+    for (FileId file : *files) {
+      ir::Playbook book = read_binary(sources, file, diagnostics);
+      if (sexpr_options->libsetplay) check_libsetplay(book, diagnostics);
+      text += write_sexpr(book, *sexpr_options);
+    }
   }
   printer.flush(diagnostics, sources);
   if (!files) {

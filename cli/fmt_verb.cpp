@@ -6,6 +6,7 @@
 
 #include "atomic_write.hpp"
 #include "common.hpp"
+#include "dialect.hpp"
 #include "diff.hpp"
 #include "inputs.hpp"
 #include "verbs.hpp"
@@ -17,12 +18,14 @@ int run_fmt(int argc, char** argv) {
   bool in_place = false;
   bool check = false;
   WriteOptions write;
+  std::string dialect;
   po::options_description options("fmt options");
   po::positional_options_description positional;
   options.add_options()
       ("in-place,i", po::bool_switch(&in_place), "rewrite the files (atomically) instead of printing them")
       ("check", po::bool_switch(&check), "print a diff for every file that is not canonical and exit 1")
-      ("break-links", po::bool_switch(&write.break_links), kBreakLinksHelp);
+      ("break-links", po::bool_switch(&write.break_links), kBreakLinksHelp)
+      ("dialect", po::value(&dialect)->value_name("libsetplay"), kDialectHelp);
   add_common_options(options, positional, common);
   constexpr std::string_view kExitCodes =
       "  0  success: printed, rewritten, or (--check) every file canonical\n"
@@ -35,6 +38,8 @@ int run_fmt(int argc, char** argv) {
     return code;
   }
   if (int code = check_common_usage("fmt", common); code >= 0) return code;
+  const auto sexpr_options = sexpr_dialect("fmt", dialect);
+  if (!sexpr_options) return kUsageOrIo;
   if (in_place && check) {
     std::cerr << "setplaytool fmt: error: `--in-place` and `--check` exclude each other\n";
     return kUsageOrIo;
@@ -48,7 +53,7 @@ int run_fmt(int argc, char** argv) {
   SourceManager sources;
   DiagnosticEngine diagnostics(common.max_errors);
   DiagnosticEngine writer_findings(common.max_errors);
-  FormattedInputs inputs = format_inputs(common.paths, sources, diagnostics, writer_findings);
+  FormattedInputs inputs = format_inputs(common.paths, sources, diagnostics, writer_findings, *sexpr_options);
   printer.flush(diagnostics, sources);
   if (inputs.io_failed || diagnostics.has_errors()) {
     printer.summary(diagnostics);

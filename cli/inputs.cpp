@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "setplay/backends/libsetplay_writer.hpp"
 #include "setplay/backends/sexpr_writer.hpp"
 #include "setplay/backends/xml_writer.hpp"
 
@@ -48,7 +49,8 @@ Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources
 }
 
 FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManager& sources,
-                              DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings) {
+                              DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings,
+                              const SexprWriteOptions& sexpr) {
   FormattedInputs inputs;
   inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
     FormattedInput in;
@@ -66,8 +68,11 @@ FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManag
       }, options);
       in.text = out.finish(trailing);
     } else if (in.format == InputFormat::sexpr) {
-      SexprStreamWriter out;
-      trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) { out.setplay(sp); }, options);
+      SexprStreamWriter out(sexpr);
+      trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
+        if (sexpr.libsetplay) check_libsetplay(sp, file, writer_findings);
+        out.setplay(sp);
+      }, options);
       in.text = out.finish(trailing);
     } else {
       read_source_each(sources, file, diagnostics, [](ir::Setplay&&) {}, options);

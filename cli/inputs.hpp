@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "setplay/backends/sexpr_writer.hpp"
 #include "setplay/frontend/read.hpp"
 
 namespace setplay::cli {
@@ -51,8 +52,10 @@ struct FormattedInputs {
   std::vector<FormattedInput> files;
   bool io_failed = false;
 };
+// `sexpr` is how s-expression inputs are written (`--dialect libsetplay`).
 FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManager& sources,
-                              DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings);
+                              DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings,
+                              const SexprWriteOptions& sexpr = {});
 
 // Checks --color and that there is an input; prints the usage error and
 // returns an exit code, or -1 when all is well.

@@ -65,4 +65,9 @@ struct Arg {
 // so that the tree of a large playbook never exists whole.
 Node build_setplay(const ir::Setplay& setplay);
 
+// Turns the canonical tree into what the original library reads
+// (libsetplay_writer.cpp): comments dropped, every list written as a list,
+// keys in the library's order (libsetplay_order.def).
+void to_libsetplay(Node& node);
+
 }  // namespace setplay::writer

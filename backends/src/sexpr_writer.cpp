@@ -65,10 +65,11 @@ void measure(Node& n) {
 
 class Layout {
  public:
-  explicit Layout(std::size_t width) : width_(width) {}
+  explicit Layout(const SexprWriteOptions& options) : width_(options.line_width), libsetplay_(options.libsetplay) {}
 
   void setplay(const ir::Setplay& sp) {
     Node n = writer::build_setplay(sp);
+    if (libsetplay_) writer::to_libsetplay(n);
     measure(n);
     if (setplays_ > 0) newline(0);
     comments(n, 0);
@@ -78,7 +79,7 @@ class Layout {
   }
 
   void trailing(const ir::Comments& cs) {
-    if (cs.empty()) return;
+    if (cs.empty() || libsetplay_) return;
     if (setplays_ > 0) newline(0);
     for (const auto& c : cs) comment_line(c, 0);
   }
@@ -243,6 +244,7 @@ class Layout {
   }
 
   std::size_t width_;
+  bool libsetplay_;
   std::size_t setplays_ = 0;
   std::size_t column_ = 0;
   std::string out_;
@@ -261,7 +263,7 @@ struct SexprStreamWriter::Impl : Layout {
 };
 
 SexprStreamWriter::SexprStreamWriter(const SexprWriteOptions& options)
-    : impl_(std::make_unique<Impl>(options.line_width)) {}
+    : impl_(std::make_unique<Impl>(options)) {}
 SexprStreamWriter::~SexprStreamWriter() = default;
 void SexprStreamWriter::setplay(const ir::Setplay& sp) { impl_->setplay(sp); }
 std::string SexprStreamWriter::finish(const ir::Comments& trailing_comments) {

@@ -13,6 +13,10 @@ namespace setplay {
 
 struct SexprWriteOptions {
   std::size_t line_width = 100;  // a form that fits stays on one line
+  // `--dialect libsetplay`: text the original library loads (docs/compat.md):
+  // no `;` comments, every list as `(list ...)`, the library's key order.
+  // Check what it cannot express first (libsetplay_writer.hpp).
+  bool libsetplay = false;
 };
 
 // Never fails and never reads source ranges (XML input has line-only ranges).
