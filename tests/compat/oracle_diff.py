@@ -17,7 +17,8 @@ generator (setplay_irgen_dump, seeds S..S+N-1). For each file:
   2. `lint --compat libsetplay` reports no error and no SP13xx  =>  the oracle loads it;
   3. the oracle loads it  =>  `fmt --dialect libsetplay` succeeds, and its output
      loads in the oracle with the same WRITE lines (the library's write());
-     whenever `fmt --dialect libsetplay` succeeds, its output loads.
+     whenever `fmt --dialect libsetplay` succeeds on a file `lint` accepts
+     (fmt needs only a readable file), its output loads.
 
 With --rules, every SP13xx section's failing example must fail in the oracle
 and its passing example must load there (kind R). A section that says
@@ -126,6 +127,11 @@ def misreadings(rules_md):
     return found
 
 
+def no_setplay(path):
+    with open(path, encoding="utf-8", errors="replace") as f:
+        return all(line.lstrip().startswith(";") or not line.strip() for line in f)
+
+
 def lint_batch(tool, options, paths):
     """{path: [diagnostic]} for a batch of files (one tool run per LINT_BATCH files)."""
     found = {p: [] for p in paths}
@@ -230,7 +236,9 @@ def main():
             flagged = [d for d in compat[p] if d.get("severity") == "error" or str(d.get("code", "")).startswith("SP13")]
             if not flagged:
                 clean.append(p)
-                if "2" in args.checks and not verdicts[p][0]:
+                # Left (docs/compat.md): a file of `;` comments alone has no setplay for
+                # SP1306 to be reported on; the library reports a remainder.
+                if "2" in args.checks and not verdicts[p][0] and not no_setplay(p):
                     disagree(2, p, f"lint --compat libsetplay is clean, the oracle: {verdicts[p][2]}")
 
         if "3" in args.checks:
@@ -247,7 +255,8 @@ def main():
                             disagree(3, p, f"the oracle loads it, fmt --dialect libsetplay fails: {err[:300]}")
                         continue
                     loaded, writes, failure = oracle.run(out)
-                    if not loaded:
+                    lint_errors = any(d.get("severity") == "error" for d in plain[p])
+                    if not loaded and (verdicts[p][0] or not lint_errors):
                         disagree(3, p, f"fmt --dialect libsetplay output does not load: {failure}")
                     elif verdicts[p][0] and writes != verdicts[p][1]:
                         disagree(3, p, "the library's write() of fmt --dialect libsetplay output differs from "
