@@ -242,12 +242,20 @@ def main():
                     disagree(2, p, f"lint --compat libsetplay is clean, the oracle: {verdicts[p][2]}")
 
         if "3" in args.checks:
+            # Where the library silently misreads the input (role prefixes, joined
+            # lines, 16-bit step ids), its write() is not setplaytool's meaning: the
+            # dialect refuses or writes setplaytool's reading, on purpose.
+            misread_codes = ("SP1308", "SP1310", "SP1317")
+
+            def misread(p):
+                return any(d.get("code") in misread_codes for d in compat[p])
+
             def one(p):
                 out = p[:-len(".setplay")] + ".libsetplay"
                 ok, err = fmt_dialect(tool, p, out)
                 return p, out, ok, err
             with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-                for p, out, ok, err in pool.map(one, paths):
+                for p, out, ok, err in pool.map(one, [q for q in paths if not misread(q)]):
                     if not ok:
                         # `(ptVar)` in :parameters loads in the oracle but crashes the
                         # library at run time (its README): refused on purpose.
