@@ -3,6 +3,7 @@
 // setplay's `version` and `<comment>`, participants, play modes and
 // comparisons (attributes), and the elements that hold a list of players, a
 // player or a condition.
+#include "../common/lexical.hpp"
 #include "../common/value_limits.hpp"
 #include "../forms/read_actions.hpp"
 #include "../forms/read_conditions.hpp"
@@ -35,8 +36,8 @@ std::optional<ir::Setplay> Reader::setplay(const XMLElement* e) {
 
 std::optional<std::string> Cursor::Keywords::version() {
   std::string_view text = trim_xml_space(args_.attribute()->Value());
-  if (is_setplay_name(text) || is_setplay_number(text)) return std::string(text);
-  r_.report(diag::wrong_value_kind(r_.loc_value(e_, args_.attribute()), "a version token (a name or a number)",
+  if (lexical::is_version_token(text)) return std::string(text);
+  r_.report(diag::wrong_value_kind(r_.loc_value(e_, args_.attribute()), "a version token (no blanks or parentheses)",
                                    fmt::format("`{}`", text)));
   return std::nullopt;
 }
