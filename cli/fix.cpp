@@ -85,9 +85,9 @@ std::string apply_edits(std::string_view text, const std::vector<FixEdit>& edits
 }
 
 bool fix_improves(const std::vector<Diagnostic>& before, const std::vector<Diagnostic>& after) {
-  // The reader's kinds are SP00xx-SP09xx; the semantic checks (SP1xxx) run
-  // only on a setplay that reads cleanly.
-  auto from_reader = [](const Diagnostic& d) { return d.code().substr(0, 3) != "SP1"; };
+  // The semantic checks run only on a setplay that reads cleanly; every
+  // other group comes from reading.
+  auto from_reader = [](const Diagnostic& d) { return !is_check(info(d.kind).group); };
   std::map<DiagnosticKind, std::size_t> count;
   std::size_t read_before = 0, read_after = 0;
   for (const Diagnostic& d : before) {

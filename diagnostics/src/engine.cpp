@@ -41,12 +41,24 @@ void elide_long_quotes(std::string& message) {
   message = std::move(out);
 }
 
-constexpr std::array kInfos = {
-#define SETPLAY_DIAGNOSTIC(name, code, severity, format) \
-  DiagnosticInfo{#name, code, Severity::severity, format},
+// Each row takes the group of the SETPLAY_DIAGNOSTIC_GROUP line above it.
+constexpr auto kInfos = [] {
+  std::array<DiagnosticInfo, 0
+#define SETPLAY_DIAGNOSTIC(name, code, severity, format) +1
 #include "setplay/diagnostics/kinds.def"
 #undef SETPLAY_DIAGNOSTIC
-};
+             >
+      infos{};
+  DiagnosticGroup current = DiagnosticGroup::reader;
+  std::size_t i = 0;
+#define SETPLAY_DIAGNOSTIC_GROUP(group) current = DiagnosticGroup::group;
+#define SETPLAY_DIAGNOSTIC(name, code, severity, format) \
+  infos[i++] = DiagnosticInfo{#name, code, Severity::severity, format, current};
+#include "setplay/diagnostics/kinds.def"
+#undef SETPLAY_DIAGNOSTIC
+#undef SETPLAY_DIAGNOSTIC_GROUP
+  return infos;
+}();
 }  // namespace
 
 std::string_view name(Severity severity) {
@@ -56,6 +68,19 @@ std::string_view name(Severity severity) {
     case Severity::error: return "error";
   }
   return "error";
+}
+
+std::string_view name(DiagnosticGroup group) {
+  switch (group) {
+    case DiagnosticGroup::reader: return "reader";
+    case DiagnosticGroup::xml: return "xml";
+    case DiagnosticGroup::binary: return "binary";
+    case DiagnosticGroup::driver: return "driver";
+    case DiagnosticGroup::semantic: return "semantic";
+    case DiagnosticGroup::league: return "league";
+    case DiagnosticGroup::compat: return "compat";
+  }
+  return "reader";
 }
 
 const DiagnosticInfo& info(DiagnosticKind kind) { return kInfos.at(static_cast<std::size_t>(kind)); }
@@ -87,6 +112,19 @@ bool DiagnosticPolicy::is_enabled(DiagnosticKind kind) const {
 
 void DiagnosticEngine::report(Diagnostic diagnostic) {
   if (limit_reached_) return;
+  elide_long_quotes(diagnostic.message);
+  for (Note& note : diagnostic.notes) elide_long_quotes(note.message);
+  admit(std::move(diagnostic));
+}
+
+void DiagnosticEngine::merge(std::vector<Diagnostic> collected) {
+  for (Diagnostic& d : collected) {
+    if (d.kind != DiagnosticKind::too_many_errors) admit(std::move(d));
+  }
+}
+
+void DiagnosticEngine::admit(Diagnostic diagnostic) {
+  if (limit_reached_) return;
   // Errors of the input cannot be switched off; warnings can.
   if (diagnostic.severity == Severity::warning && !policy_.is_enabled(diagnostic.kind)) return;
   if (diagnostic.severity == Severity::warning && policy_.warnings_as_errors) diagnostic.severity = Severity::error;
@@ -95,8 +133,6 @@ void DiagnosticEngine::report(Diagnostic diagnostic) {
   } else if (diagnostic.severity == Severity::warning) {
     ++warnings_;
   }
-  elide_long_quotes(diagnostic.message);
-  for (Note& note : diagnostic.notes) elide_long_quotes(note.message);
   diagnostics_.push_back(std::move(diagnostic));
   if (max_errors_ != 0 && errors_ >= max_errors_) {
     limit_reached_ = true;

@@ -44,3 +44,26 @@ TEST_CASE("factories format their message from the registry", "[registry]") {
   CHECK(d.code() == "SP0105");
   CHECK(d.severity == Severity::error);
 }
+
+// The group lines of the registry stand where the code ranges change: a row
+// added under the wrong marker fails here.
+TEST_CASE("every kind's group agrees with its code range", "[registry]") {
+  auto expected = [](std::string_view code) {
+    int hundreds = std::stoi(std::string(code.substr(2, 2)));
+    if (hundreds <= 2) return DiagnosticGroup::reader;
+    if (hundreds == 3) return DiagnosticGroup::xml;
+    if (hundreds == 4) return DiagnosticGroup::binary;
+    if (hundreds == 9) return DiagnosticGroup::driver;
+    if (hundreds == 12) return DiagnosticGroup::league;
+    if (hundreds == 13) return DiagnosticGroup::compat;
+    return DiagnosticGroup::semantic;
+  };
+  for (DiagnosticKind kind : all_diagnostic_kinds()) {
+    const DiagnosticInfo& i = info(kind);
+    INFO(i.code << " is in group " << name(i.group));
+    CHECK(i.group == expected(i.code));
+    CHECK(is_check(i.group) == (i.code.substr(0, 3) == "SP1"));
+  }
+  CHECK(info(DiagnosticKind::compat_missing_id).group == DiagnosticGroup::compat);
+  CHECK(info(DiagnosticKind::nul_byte).group == DiagnosticGroup::reader);
+}

@@ -23,11 +23,32 @@ enum class DiagnosticKind : std::uint16_t {
 #undef SETPLAY_DIAGNOSTIC
 };
 
+// Which phase reports a kind: the SETPLAY_DIAGNOSTIC_GROUP lines of the
+// registry. Code asks for the group, never for a code prefix.
+enum class DiagnosticGroup : std::uint8_t {
+  reader,    // SP00xx-SP02xx: bytes, tokens, forms, values
+  xml,       // SP03xx: XML syntax
+  binary,    // SP04xx: the binary format
+  driver,    // SP09xx: files, limits, the configuration
+  semantic,  // SP10xx-SP11xx: the checks of a setplay that reads
+  league,    // SP12xx: `--league`
+  compat,    // SP13xx: `--compat libsetplay`
+};
+
+std::string_view name(DiagnosticGroup group);  // "reader", ..., "compat"
+
+// The semantic passes' groups (docs/rules.md): they run only on a setplay
+// that reads cleanly, and `--disable`/`--enable` select among them.
+constexpr bool is_check(DiagnosticGroup group) {
+  return group == DiagnosticGroup::semantic || group == DiagnosticGroup::league || group == DiagnosticGroup::compat;
+}
+
 struct DiagnosticInfo {
   std::string_view name;
   std::string_view code;  // "SP0101"
   Severity default_severity;
   std::string_view format;
+  DiagnosticGroup group;
 };
 
 const DiagnosticInfo& info(DiagnosticKind kind);

@@ -31,6 +31,11 @@ class DiagnosticEngine {
       : max_errors_(max_errors), policy_(std::move(policy)) {}
 
   void report(Diagnostic diagnostic);
+  // What a per-file engine (no policy) collected, in its order: this engine's
+  // policy and cap are applied here, once. The file's own too_many_errors note
+  // is dropped (this engine adds its own), and quotes, elided when the file's
+  // engine took them, are not elided again.
+  void merge(std::vector<Diagnostic> collected);
 
   // True once the error cap is reached: readers stop early, nothing more is kept.
   bool limit_reached() const { return limit_reached_; }
@@ -43,6 +48,8 @@ class DiagnosticEngine {
   std::vector<Diagnostic> take();
 
  private:
+  void admit(Diagnostic diagnostic);  // the policy and the cap
+
   std::size_t max_errors_;
   DiagnosticPolicy policy_;
   std::size_t errors_ = 0;
