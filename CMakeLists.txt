@@ -21,7 +21,7 @@ include(cmake/warnings.cmake)
 find_package(fmt 9 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
-# Layers point one way: diagnostics <- ir <- frontend/semantic/backends <- cli.
+# Layers point one way: diagnostics <- ir <- frontend/semantic/backends <- driver <- cli.
 add_subdirectory(diagnostics)
 # The robots' reader (setplay::embedded) and the generated setplay/version.hpp.
 add_subdirectory(include)
@@ -33,6 +33,7 @@ add_subdirectory(semantic)
 add_subdirectory(backends)
 add_subdirectory(runtime)  # the execution engine (docs/runtime.md)
 add_subdirectory(simulate)  # the world of `setplaytool simulate`
+add_subdirectory(driver)  # lint, fmt, convert, encode as library calls
 add_subdirectory(cli)
 
 if(SETPLAY_BUILD_TESTS)

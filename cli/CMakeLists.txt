@@ -15,9 +15,9 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rules_text.cpp
   COMMENT "Embedding docs/rules.md")
 # The embedded page is one long literal: clang's -Wpedantic flags any over 64 KiB.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/rules_text.cpp PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
-add_executable(setplaytool main.cpp common.cpp inputs.cpp lint.cpp ir_verb.cpp fmt_verb.cpp convert_verb.cpp json.cpp report.cpp
+add_executable(setplaytool main.cpp common.cpp inputs.cpp lint.cpp ir_verb.cpp fmt_verb.cpp convert_verb.cpp
                explain_verb.cpp ${CMAKE_CURRENT_BINARY_DIR}/rules_text.cpp)
-target_link_libraries(setplaytool PRIVATE setplay_cli_support setplay::frontend setplay::semantic setplay::backends
+target_link_libraries(setplaytool PRIVATE setplay_cli_support setplay::driver setplay::frontend setplay::semantic setplay::backends
                       Boost::program_options fmt::fmt Threads::Threads)
 target_compile_definitions(setplaytool PRIVATE SETPLAY_VERSION="${PROJECT_VERSION}")
 setplay_warnings(setplaytool)
@@ -25,9 +25,9 @@ setplay_warnings(setplaytool)
 target_sources(setplaytool PRIVATE encode_verb.cpp decode_verb.cpp dump_verb.cpp binary_inputs.cpp)
 # The drawing verbs (graph, render) and what they share.
 target_sources(setplaytool PRIVATE graph_verb.cpp render_verb.cpp drawing.cpp graphviz.cpp)
-# Machine-readable reports (JSON, SARIF, GitHub annotations) and `lint --fix`.
+# `lint --fix`; the reports (JSON, SARIF, GitHub annotations) are the driver's.
 find_package(nlohmann_json 3.10 REQUIRED)
-target_sources(setplaytool PRIVATE sarif.cpp github.cpp positions.cpp fix.cpp)
+target_sources(setplaytool PRIVATE fix.cpp)
 target_link_libraries(setplaytool PRIVATE nlohmann_json::nlohmann_json)
 set(SETPLAY_DOCS_URL "https://setplaytool.invalid/docs/" CACHE STRING
     "where docs/ is published (ends in /): SARIF rules link to their page there")

@@ -12,6 +12,8 @@
 #include "setplay/diagnostics/engine.hpp"
 #include "setplay/diagnostics/render.hpp"
 #include "setplay/diagnostics/source.hpp"
+#include "setplay/driver/consumer.hpp"
+#include "setplay/driver/paths.hpp"
 
 namespace setplay::cli {
 
@@ -62,15 +64,8 @@ std::optional<std::string> nearest_name(std::string_view word, const std::vector
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates,
                          std::string_view prefix = "");
 
-// PATH... -> files: a directory stands for every setplay file below it
-// (`*.setplay`, `*.spb`, and `*.xml` whose root is in the setplay namespace;
-// sorted; symlinked directories are not followed, so loops cannot happen), `-`
-// for stdin. A file given or found twice (`lint a a`, `lint d/a d`, a symlink
-// to a listed file) is listed once, by identity; an argument that repeats
-// files an earlier one listed gets one note (SP0911), a symlink within one
-// directory walk none. A directory with no setplay file gets a note (SP0910). Missing paths are
-// reported (SP0901) and left out.
-std::vector<std::string> expand_paths(const std::vector<std::string>& paths, DiagnosticEngine& diagnostics);
+// PATH... -> files (driver/paths.hpp).
+using driver::expand_paths;
 
 // `-o FILE` must not be one of the inputs (`encode -o in.setplay in.setplay`
 // would replace the source): compares identities (st_dev, st_ino) with every
@@ -91,6 +86,8 @@ class DiagnosticPrinter {
   // "2 errors and 1 warning generated" when anything was reported (with
   // --quiet, only errors are counted).
   void summary(const DiagnosticEngine& diagnostics) const;
+  // The same output through the driver's consumer interface.
+  driver::TextConsumer consumer() const;
 
  private:
   RenderOptions render_;

@@ -6,11 +6,6 @@
 #include "atomic_write.hpp"
 #include "common.hpp"
 #include "inputs.hpp"
-#include "drawing.hpp"
-#include "setplay/backends/binary_writer.hpp"
-#include "setplay/backends/dot_writer.hpp"
-#include "setplay/backends/sexpr_writer.hpp"
-#include "setplay/backends/xml_writer.hpp"
 #include "verbs.hpp"
 #include "verify_model.hpp"
 
@@ -23,6 +18,15 @@ std::optional<InputFormat> format_named(const std::string& name) {
   if (name == "xml") return InputFormat::xml;
   if (name == "binary") return InputFormat::binary;
   return std::nullopt;
+}
+
+driver::Target target_of(InputFormat format) {
+  switch (format) {
+    case InputFormat::sexpr: return driver::Target::sexpr;
+    case InputFormat::xml: return driver::Target::xml;
+    case InputFormat::binary: return driver::Target::binary;
+  }
+  return driver::Target::sexpr;
 }
 
 }  // namespace
@@ -77,34 +81,16 @@ int run_convert(int argc, char** argv) {
   if (int code = check_output_not_input("convert", output, common.paths); code >= 0) return code;
 
   DiagnosticPrinter printer(common);
+  driver::TextConsumer consumer = printer.consumer();
   SourceManager sources;
-  DiagnosticEngine diagnostics(common.max_errors);
-  Inputs inputs = read_inputs(common.paths, sources, diagnostics, source);
-  // XML's limits are checked per input, where the positions still fit.
-  if (!inputs.io_failed && !diagnostics.has_errors() && *target == InputFormat::xml) {
-    for (const Input& in : inputs.files) check_xml(in.playbook, diagnostics);
-  }
-  printer.flush(diagnostics, sources);
-  if (inputs.io_failed || diagnostics.has_errors()) {
-    printer.summary(diagnostics);
-    return inputs.io_failed ? kUsageOrIo : kInputErrors;
-  }
-
-  ir::Playbook book = merge(inputs.files);
-  std::string text;
-  if (to_dot) {
-    text = write_dot(book, dot_options_for(book));
-  } else if (*target == InputFormat::binary) {
-    auto bytes = write_binary(book, diagnostics, BinaryWriteOptions{strip});
-    printer.flush(diagnostics, sources);
-    if (!bytes) {
-      printer.summary(diagnostics);
-      return kInputErrors;
-    }
-    text = std::move(*bytes);
-  } else {
-    text = *target == InputFormat::xml ? write_xml(book) : write_sexpr(book);
-  }
+  driver::ConvertOptions convert_options;
+  convert_options.to = to_dot ? driver::Target::dot : target_of(*target);
+  convert_options.from = source;
+  convert_options.strip = strip;
+  convert_options.max_errors = common.max_errors;
+  driver::ConvertResult converted = driver::convert(common.paths, convert_options, sources, consumer);
+  if (int code = exit_code_of(converted.outcome); code >= 0) return code;
+  const std::string& text = converted.output;
   if (output == "-") {
     std::cout << text;
     std::cout.flush();

@@ -81,18 +81,6 @@ int load_for_drawing(std::string_view verb, const CommonOptions& common, const s
   return -1;
 }
 
-DotOptions dot_options_for(const ir::Playbook& playbook) {
-  DotOptions options;
-  for (const ir::Setplay& sp : playbook.setplays) {
-    std::vector<DotStepFacts> facts;
-    if (auto flags = step_flags(sp)) {
-      for (const StepFlags& f : *flags) facts.push_back({f.reachable, f.can_finish});
-    }
-    options.facts.push_back(std::move(facts));
-  }
-  return options;
-}
-
 int write_output(std::string_view verb, const std::string& path, std::string_view content) {
   if (path.empty() || path == "-") {
     std::cout << content;

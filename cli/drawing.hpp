@@ -9,6 +9,7 @@
 
 #include "common.hpp"
 #include "setplay/backends/dot_writer.hpp"
+#include "setplay/driver/convert.hpp"
 #include "setplay/ir/ir.hpp"
 
 namespace setplay::cli {
@@ -37,8 +38,8 @@ int check_dot_timeout(std::string_view verb, double seconds);
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
                      DrawingInput& input);
 
-// The graph facts of every setplay, for write_dot (via semantic step_flags).
-DotOptions dot_options_for(const ir::Playbook& playbook);
+// The graph facts of every setplay, for write_dot (driver/convert.hpp).
+using driver::dot_options_for;
 
 // `-` or empty: stdout. Otherwise the file is replaced atomically. Returns an
 // exit code.

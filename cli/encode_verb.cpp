@@ -8,7 +8,6 @@
 #include "atomic_write.hpp"
 #include "common.hpp"
 #include "inputs.hpp"
-#include "setplay/backends/binary_writer.hpp"
 #include "verbs.hpp"
 
 namespace setplay::cli {
@@ -36,25 +35,17 @@ int run_encode(int argc, char** argv) {
   if (int code = check_output_not_input("encode", output, common.paths); code >= 0) return code;
 
   DiagnosticPrinter printer(common);
+  driver::TextConsumer consumer = printer.consumer();
   SourceManager sources;
-  DiagnosticEngine diagnostics(common.max_errors);
-  Inputs inputs = read_inputs(common.paths, sources, diagnostics);
-  std::optional<std::string> bytes;
-  if (!inputs.io_failed && !diagnostics.has_errors()) {
-    ir::Playbook book = merge(inputs.files);
-    bytes = write_binary(book, diagnostics, BinaryWriteOptions{strip});
-  }
-  printer.flush(diagnostics, sources);
-  if (inputs.io_failed || !bytes) {
-    printer.summary(diagnostics);
-    return inputs.io_failed ? kUsageOrIo : kInputErrors;
-  }
+  driver::ConvertResult encoded = driver::encode(common.paths, {strip, common.max_errors}, sources, consumer);
+  if (int code = exit_code_of(encoded.outcome); code >= 0) return code;
+  const std::string& bytes = encoded.output;
   if (output == "-") {
-    std::cout.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
+    std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     std::cout.flush();
     return std::cout ? kOk : kUsageOrIo;
   }
-  if (auto error = write_file_atomically(output, *bytes, write)) {
+  if (auto error = write_file_atomically(output, bytes, write)) {
     std::cerr << "setplaytool encode: error: " << *error << '\n';
     return kUsageOrIo;
   }

@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "diff.hpp"
 #include "inputs.hpp"
+#include "setplay/driver/convert.hpp"
 #include "verbs.hpp"
 
 namespace setplay::cli {
@@ -45,38 +46,23 @@ int run_fmt(int argc, char** argv) {
   }
 
   DiagnosticPrinter printer(common);
+  driver::TextConsumer consumer = printer.consumer();
   SourceManager sources;
-  DiagnosticEngine diagnostics(common.max_errors);
-  DiagnosticEngine writer_findings(common.max_errors);
-  FormattedInputs inputs = format_inputs(common.paths, sources, diagnostics, writer_findings);
-  printer.flush(diagnostics, sources);
-  if (inputs.io_failed || diagnostics.has_errors()) {
-    printer.summary(diagnostics);
-    return inputs.io_failed ? kUsageOrIo : kInputErrors;
+  driver::FormatOptions format_options;
+  format_options.max_errors = common.max_errors;
+  driver::FormatResult formatted = driver::format(common.paths, format_options, sources, consumer);
+  if (formatted.outcome == driver::Outcome::binary_input) {
+    std::cerr << "setplaytool fmt: error: `" << formatted.binary_input
+              << "` is a binary playbook; `setplaytool decode` prints it as text\n";
   }
-
-  // fmt formats text; a binary playbook has no layout to keep canonical.
-  for (const FormattedInput& in : inputs.files) {
-    if (in.format == InputFormat::binary) {
-      std::cerr << "setplaytool fmt: error: `" << in.path
-                << "` is a binary playbook; `setplaytool decode` prints it as text\n";
-      return kUsageOrIo;
-    }
-  }
-  // What the XML writer cannot represent.
-  for (Diagnostic& d : writer_findings.take()) diagnostics.report(std::move(d));
-  printer.flush(diagnostics, sources);
-  if (diagnostics.has_errors()) {
-    printer.summary(diagnostics);
-    return kInputErrors;
-  }
+  if (int code = exit_code_of(formatted.outcome); code >= 0) return code;
 
   // A file that cannot be written (full disk, read-only directory) stays as
   // it was and is reported; the other files are still rewritten, as each
   // replacement is atomic and independent of the others.
   bool differs = false;
   bool write_failed = false;
-  for (const FormattedInput& in : inputs.files) {
+  for (const driver::FormattedInput& in : formatted.files) {
     std::string_view original = sources.file(in.file).text();
     if (check) {
       std::string diff = unified_diff(original, in.text, in.path, in.path);

@@ -1,116 +1,8 @@
 #include "inputs.hpp"
 
 #include <iostream>
-#include <set>
-
-#include <fmt/format.h>
-
-#include "setplay/backends/sexpr_writer.hpp"
-#include "setplay/backends/xml_writer.hpp"
 
 namespace setplay::cli {
-
-namespace {
-// Expands PATH... and loads each file in turn, up to the error cap, handing
-// each loaded one to `read(path, file)`. False when a path could not be read.
-template <typename F>
-bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                      F read) {
-  auto files = expand_paths(paths, diagnostics);
-  bool ok = !diagnostics.has_errors();
-  for (const std::string& path : files) {
-    if (diagnostics.limit_reached()) break;
-    auto file = load_file(path, sources, diagnostics);
-    if (!file) {
-      ok = false;
-      continue;
-    }
-    read(path, *file);
-  }
-  return ok;
-}
-}  // namespace
-
-Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   std::optional<InputFormat> format) {
-  Inputs inputs;
-  inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
-    Input in;
-    in.path = path;
-    in.file = file;
-    in.format = format.value_or(detect_format(sources.file(file).text()));
-    ReadOptions options;
-    options.format = in.format;
-    in.playbook = read_source(sources, file, diagnostics, options);
-    inputs.files.push_back(std::move(in));
-  });
-  return inputs;
-}
-
-FormattedInputs format_inputs(const std::vector<std::string>& paths, SourceManager& sources,
-                              DiagnosticEngine& diagnostics, DiagnosticEngine& writer_findings) {
-  FormattedInputs inputs;
-  inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
-    FormattedInput in;
-    in.path = path;
-    in.file = file;
-    in.format = detect_format(sources.file(file).text());
-    ReadOptions options;
-    options.format = in.format;
-    ir::Comments trailing;
-    if (in.format == InputFormat::xml) {
-      XmlStreamWriter out;
-      trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
-        check_xml(sp, file, writer_findings);
-        out.setplay(sp);
-      }, options);
-      in.text = out.finish(trailing);
-    } else if (in.format == InputFormat::sexpr) {
-      SexprStreamWriter out;
-      trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) { out.setplay(sp); }, options);
-      in.text = out.finish(trailing);
-    } else {
-      read_source_each(sources, file, diagnostics, [](ir::Setplay&&) {}, options);
-    }
-    inputs.files.push_back(std::move(in));
-  });
-  return inputs;
-}
-
-namespace {
-void renumber_invented_names(ir::Playbook& book) {
-  std::set<std::string> taken;
-  for (const ir::Setplay& sp : book.setplays) {
-    if (!sp.name_invented) taken.insert(sp.name);
-  }
-  std::size_t next = 0;
-  for (ir::Setplay& sp : book.setplays) {
-    if (!sp.name_invented) continue;
-    do {
-      sp.name = fmt::format("setplay{}", next++);
-    } while (taken.count(sp.name) != 0);
-  }
-}
-}  // namespace
-
-ir::Playbook merge(std::vector<Input>& inputs) {
-  if (inputs.size() == 1) return std::move(inputs.front().playbook);
-  ir::Playbook out;
-  ir::Comments carried;
-  for (Input& in : inputs) {
-    ir::Playbook& book = in.playbook;
-    if (!carried.empty() && !book.setplays.empty()) {
-      ir::Comments& first = book.setplays.front().comments;
-      first.insert(first.begin(), carried.begin(), carried.end());
-      carried.clear();
-    }
-    for (ir::Setplay& sp : book.setplays) out.setplays.push_back(std::move(sp));
-    carried.insert(carried.end(), book.trailing_comments.begin(), book.trailing_comments.end());
-  }
-  out.trailing_comments = std::move(carried);
-  renumber_invented_names(out);
-  return out;
-}
 
 int check_common_usage(std::string_view verb, const CommonOptions& common) {
   if (common.color != "auto" && common.color != "always" && common.color != "never") {
@@ -122,6 +14,16 @@ int check_common_usage(std::string_view verb, const CommonOptions& common) {
     return kUsageOrIo;
   }
   return -1;
+}
+
+int exit_code_of(driver::Outcome outcome) {
+  switch (outcome) {
+    case driver::Outcome::ok: return -1;
+    case driver::Outcome::input_errors: return kInputErrors;
+    case driver::Outcome::io_failed:
+    case driver::Outcome::binary_input: return kUsageOrIo;
+  }
+  return kInternal;
 }
 
 }  // namespace setplay::cli

@@ -1,18 +1,17 @@
-// setplaytool lint PATH...: read, check, report. Files are read and checked in
-// parallel (-j), and reported in input order, so the output does not depend
-// on the number of jobs.
+// setplaytool lint PATH...: the options and the configuration, then one
+// driver::lint (setplay/driver/lint.hpp: files read and checked in parallel,
+// reported in input order) and the report in the format asked for.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
-#include <thread>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "common.hpp"
-#include "fix.hpp"
 #include "config.hpp"
-#include "parallel.hpp"
-#include "report.hpp"
+#include "fix.hpp"
+#include "setplay/driver/lint.hpp"
 #include "setplay/frontend/read.hpp"
 #include "setplay/geometry/league.hpp"
 #include "setplay/semantic/check.hpp"
@@ -65,71 +64,6 @@ constexpr std::string_view kLintExitCodes =
 int usage_error(const std::string& message) {
   std::cerr << "setplaytool lint: error: " << message << '\n';
   return kUsageOrIo;
-}
-
-struct FileResult {
-  std::vector<Diagnostic> diagnostics;
-  std::vector<SetplaySummary> setplays;
-};
-
-FileResult lint_file(const SourceManager& sources, FileId file, const CheckOptions& check_options,
-                     std::size_t max_errors) {
-  FileResult result;
-  DiagnosticEngine local(max_errors);
-  // Each setplay is checked as soon as it is read and then dropped, so a
-  // large file costs the memory of one setplay. Its findings wait until
-  // the file is read, so that they follow the reader's, as with check().
-  std::vector<Diagnostic> findings;
-  read_source_each(sources, file, local, [&](ir::Setplay&& sp) {
-    // Setplays the reader could only partly read are skipped; the others
-    // in the same file are still checked.
-    if (!local.limit_reached()) check_setplay(sp, file, findings, check_options);
-    result.setplays.push_back(summarize(sp, file));
-  });
-  if (!local.limit_reached()) {
-    for (Diagnostic& d : findings) local.report(std::move(d));
-  }
-  result.diagnostics = local.take();
-  return result;
-}
-
-struct LintRun {
-  SourceManager sources;
-  DiagnosticEngine diagnostics;
-  std::vector<FileId> files;
-  bool io_failed = false;
-};
-
-void lint_paths(LintRun& run, const std::vector<std::string>& inputs, const CheckOptions& check_options,
-                std::size_t jobs, std::size_t max_errors) {
-  SourceManager& sources = run.sources;
-  DiagnosticEngine& diagnostics = run.diagnostics;
-  // Loading is sequential (adding to the source manager is not thread-safe);
-  // reading and checking run in parallel over the loaded files, which never
-  // move once added.
-  auto paths = expand_paths(inputs, diagnostics);
-  bool io_failed = diagnostics.has_errors();
-  std::vector<FileId>& files = run.files;
-  for (const std::string& path : paths) {
-    if (auto id = load_file(path, sources, diagnostics)) {
-      files.push_back(*id);
-    } else {
-      io_failed = true;
-    }
-  }
-  std::vector<FileResult> results(files.size());
-  parallel_for(files.size(), jobs, [&](std::size_t i) {
-    results[i] = lint_file(sources, files[i], check_options, max_errors);
-  });
-  std::vector<SetplaySummary> all;
-  for (FileResult& r : results) {
-    for (Diagnostic& d : r.diagnostics) {
-      if (d.kind != DiagnosticKind::too_many_errors) diagnostics.report(std::move(d));
-    }
-    all.insert(all.end(), r.setplays.begin(), r.setplays.end());
-  }
-  check_playbook_set(all, diagnostics);
-  run.io_failed = io_failed;
 }
 
 }  // namespace
@@ -221,10 +155,10 @@ int run_lint(int argc, char** argv) {
     auto kind = find_diagnostic(code);
     if (!kind) return usage_error(fmt::format("--enable: `{}` is not a diagnostic code", code));
     // Enabling one compatibility check runs that pass, with only the enabled ones shown.
-    if (std::string_view(info(*kind).code).substr(0, 4) == "SP13" && !check_options.compat_libsetplay) {
+    if (info(*kind).group == DiagnosticGroup::compat && !check_options.compat_libsetplay) {
       check_options.compat_libsetplay = true;
       for (DiagnosticKind k : all_diagnostic_kinds()) {
-        if (std::string_view(info(k).code).substr(0, 4) == "SP13") lint.disable.emplace_back(info(k).code);
+        if (info(k).group == DiagnosticGroup::compat) lint.disable.emplace_back(info(k).code);
       }
     }
   }
@@ -241,39 +175,32 @@ int run_lint(int argc, char** argv) {
       }
     }
   }
-  std::size_t jobs = lint.jobs != 0 ? lint.jobs : std::max(1u, std::thread::hardware_concurrency());
-
-  DiagnosticPolicy policy{lint.disable, lint.enable, lint.werror};
-  LintRun run{{}, DiagnosticEngine(common.max_errors, policy), {}, false};
-  lint_paths(run, common.paths, check_options, jobs, common.max_errors);
+  driver::LintOptions lint_options{check_options, DiagnosticPolicy{lint.disable, lint.enable, lint.werror},
+                                   common.max_errors, lint.jobs};
+  SourceManager sources;
+  driver::LintResult result = driver::lint(common.paths, lint_options, sources);
   bool write_failed = false;
   auto relint = [&](const std::string& path, std::string_view text) {
-    SourceManager one;
-    return lint_file(one, one.add(path, std::string(text)), check_options, 0).diagnostics;
+    return driver::lint_text(path, text, check_options);
   };
-  if (lint.fix && apply_fixes(run.diagnostics.diagnostics(), run.sources, relint, lint.diff, write_failed) > 0 &&
-      !lint.diff) {
-    run = LintRun{{}, DiagnosticEngine(common.max_errors, policy), {}, false};
-    lint_paths(run, common.paths, check_options, jobs, common.max_errors);  // what is left
+  if (lint.fix && apply_fixes(result.diagnostics, sources, relint, lint.diff, write_failed) > 0 && !lint.diff) {
+    sources = SourceManager();
+    result = driver::lint(common.paths, lint_options, sources);  // what is left
   }
-  SourceManager& sources = run.sources;
-  DiagnosticEngine& diagnostics = run.diagnostics;
-  const std::vector<FileId>& files = run.files;
-  bool io_failed = run.io_failed || write_failed;
 
+  std::unique_ptr<driver::DiagnosticConsumer> consumer;
   if (lint.format == "text") {
-    DiagnosticPrinter printer(common);
-    printer.flush(diagnostics, sources);
-    printer.summary(diagnostics);
+    consumer = std::make_unique<driver::TextConsumer>(DiagnosticPrinter(common).consumer());
+  } else if (lint.format == "json") {
+    consumer = std::make_unique<driver::JsonConsumer>(std::cout);
+  } else if (lint.format == "sarif") {
+    consumer = std::make_unique<driver::SarifConsumer>(std::cout, driver::SarifOptions{SETPLAY_VERSION, SETPLAY_DOCS_URL, {}});
   } else {
-    ReportSummary summary{files.size(), diagnostics.error_count(), diagnostics.warning_count()};
-    const auto& all = diagnostics.diagnostics();
-    std::cout << (lint.format == "json"    ? to_json(all, sources, summary)
-                  : lint.format == "sarif" ? to_sarif(all, sources, {SETPLAY_VERSION, SETPLAY_DOCS_URL, {}})
-                                           : to_github(all, sources));
+    consumer = std::make_unique<driver::GithubConsumer>(std::cout);
   }
-  if (io_failed) return kUsageOrIo;
-  return diagnostics.has_errors() ? kInputErrors : kOk;
+  driver::report(result, sources, *consumer);
+  if (result.io_failed || write_failed) return kUsageOrIo;
+  return result.has_errors() ? kInputErrors : kOk;
 }
 
 }  // namespace setplay::cli

@@ -33,7 +33,7 @@ def page():
     ]
     pipe = "\\|"
     for name, code, severity, fmt in rows:
-        # The anchor is what SARIF's helpUri links to (cli/sarif.cpp).
+        # The anchor is what SARIF's helpUri links to (driver/src/sarif.cpp).
         anchor = f'<a id="{code.lower()}-{name}"></a>'
         out.append(f"| {anchor}{code} | `{name}` | {severity} | {fmt.replace('|', pipe)} |")
     return "\n".join(out) + "\n"

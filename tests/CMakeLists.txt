@@ -17,6 +17,8 @@ target_compile_definitions(setplay_unit_tests PRIVATE
 setplay_warnings(setplay_unit_tests)
 # The execution engine and the simulator (test_runtime_*.cpp, docs/runtime.md).
 target_link_libraries(setplay_unit_tests PRIVATE setplay::runtime setplay_simulate)
+# The driver's pipelines without the CLI (test_driver_*.cpp).
+target_link_libraries(setplay_unit_tests PRIVATE setplay::driver)
 catch_discover_tests(setplay_unit_tests TEST_PREFIX "unit/")
 
 # --- golden tests through the CLI: one CTest test per file -------------------

@@ -1,10 +1,10 @@
 #include "report.hpp"
 
-#include "json.hpp"
+#include "setplay/driver/json.hpp"
 #include "positions.hpp"
 #include "setplay/diagnostics/render.hpp"
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 namespace {
 
@@ -54,4 +54,4 @@ std::string to_json(const std::vector<Diagnostic>& diagnostics, const SourceMana
   return to_text(document);
 }
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

@@ -9,7 +9,7 @@
 #include "setplay/diagnostics/render.hpp"
 #include "setplay/diagnostics/utf8.hpp"
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 namespace {
 
@@ -86,4 +86,4 @@ std::string to_github(const std::vector<Diagnostic>& diagnostics, const SourceMa
   return out;
 }
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

@@ -4,7 +4,7 @@
 
 #include "setplay/diagnostics/utf8.hpp"
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 std::uint32_t utf16_length(std::string_view text) {
   std::uint32_t units = 0;
@@ -38,4 +38,4 @@ TextSpan SpanFinder::operator()(const Location& at) {
   return {b.line, b.column, e.line, e.column};
 }
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

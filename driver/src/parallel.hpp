@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 template <typename F>
 void parallel_for(std::size_t count, std::size_t jobs, F fn) {
@@ -51,4 +51,4 @@ void parallel_for(std::size_t count, std::size_t jobs, F fn) {
   if (failure) std::rethrow_exception(failure);
 }
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

@@ -1,9 +1,9 @@
-#include "json.hpp"
+#include "setplay/driver/json.hpp"
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 std::string to_text(const Json& document) {
   return document.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

@@ -1,6 +1,7 @@
-// Machine-readable lint reports (docs/json-format.md): the tool's own JSON
-// schema, SARIF 2.1.0 for code-scanning services, and GitHub Actions workflow
-// commands, which a workflow turns into annotations on the changed lines.
+// The documents the machine-readable consumers write (docs/json-format.md):
+// the tool's own JSON schema, SARIF 2.1.0 for code-scanning services, and
+// GitHub Actions workflow commands, which a workflow turns into annotations
+// on the changed lines.
 #pragma once
 
 #include <string>
@@ -8,23 +9,13 @@
 
 #include "setplay/diagnostics/diagnostic.hpp"
 #include "setplay/diagnostics/source.hpp"
+#include "setplay/driver/consumer.hpp"
 
-namespace setplay::cli {
-
-struct ReportSummary {
-  std::size_t files = 0;
-  std::size_t errors = 0;
-  std::size_t warnings = 0;
-};
+namespace setplay::driver {
 
 std::string to_json(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources,
                     const ReportSummary& summary);
 
-struct SarifOptions {
-  std::string tool_version;
-  std::string docs_url;  // absolute, ends in `/`: where docs/rules.md is published
-  std::string working_directory;  // absolute: what relative paths are relative to (empty: the current one)
-};
 std::string to_sarif(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources,
                      const SarifOptions& options);
 
@@ -35,4 +26,4 @@ std::string to_github(const std::vector<Diagnostic>& diagnostics, const SourceMa
 // `/` percent-encoded; an absolute path becomes a `file://` URI.
 std::string path_to_uri(std::string_view path);
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

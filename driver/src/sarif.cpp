@@ -7,13 +7,13 @@
 
 #include <fmt/format.h>
 
-#include "json.hpp"
+#include "setplay/driver/json.hpp"
 #include "positions.hpp"
 #include "setplay/diagnostics/render.hpp"
 #include "report.hpp"
 #include "setplay/diagnostics/descriptions.hpp"
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 namespace {
 
@@ -40,7 +40,7 @@ std::string percent_encode(std::string_view bytes) {
 std::string help_uri(const DiagnosticInfo& i, std::string_view docs_url) {
   std::string anchor = fmt::format("{}-{}", i.code, i.name);
   std::transform(anchor.begin(), anchor.end(), anchor.begin(), [](unsigned char c) { return std::tolower(c); });
-  return fmt::format("{}{}#{}", docs_url, i.code.substr(0, 3) == "SP1" ? "rules.md" : "diagnostics.md", anchor);
+  return fmt::format("{}{}#{}", docs_url, is_check(i.group) ? "rules.md" : "diagnostics.md", anchor);
 }
 
 Json rule(DiagnosticKind k, std::string_view docs_url) {
@@ -154,4 +154,4 @@ std::string to_sarif(const std::vector<Diagnostic>& diagnostics, const SourceMan
   return to_text(log);
 }
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

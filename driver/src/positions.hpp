@@ -8,7 +8,7 @@
 
 #include "setplay/diagnostics/source.hpp"
 
-namespace setplay::cli {
+namespace setplay::driver {
 
 enum class ColumnUnit { bytes, utf16 };
 
@@ -38,4 +38,4 @@ class SpanFinder {
 // the U+FFFD a decoder puts in its place.
 std::uint32_t utf16_length(std::string_view text);
 
-}  // namespace setplay::cli
+}  // namespace setplay::driver

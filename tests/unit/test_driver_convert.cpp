@@ -1,0 +1,98 @@
+// driver::format, convert and encode without the CLI.
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "setplay/driver/convert.hpp"
+#include "temp_files.hpp"
+
+using namespace setplay;
+
+namespace {
+const std::string kExample = std::string(SETPLAY_EXAMPLES_DIR) + "/fig10-simpleCorner.setplay";
+}  // namespace
+
+TEST_CASE("format gives each input its canonical text", "[driver]") {
+  TempFiles temp;
+  const std::string canonical = read_whole(kExample);  // examples/ is canonical (examples/canonical)
+  std::string squashed = canonical;
+  for (char& c : squashed) {
+    if (c == '\n') c = ' ';
+  }
+  const std::string messy = temp.write("messy.setplay", squashed);
+  SourceManager sources;
+  driver::CollectingConsumer collected;
+  driver::FormatResult result = driver::format({kExample, messy}, {}, sources, collected);
+  REQUIRE(result.outcome == driver::Outcome::ok);
+  REQUIRE(result.files.size() == 2);
+  CHECK(result.files[0].text == canonical);
+  CHECK(result.files[1].text == canonical);
+  CHECK(result.files[1].path == messy);
+  CHECK(collected.finished == 1);
+  CHECK(collected.diagnostics.empty());
+}
+
+TEST_CASE("format stops at an input with errors or a binary input", "[driver]") {
+  TempFiles temp;
+  SourceManager sources;
+  driver::CollectingConsumer collected;
+  SECTION("errors") {
+    const std::string broken = temp.write("broken.setplay", "(setplay :name broken :bogus 1)\n");
+    driver::FormatResult result = driver::format({kExample, broken}, {}, sources, collected);
+    CHECK(result.outcome == driver::Outcome::input_errors);
+    REQUIRE_FALSE(collected.diagnostics.empty());
+    CHECK(collected.diagnostics.front().kind == DiagnosticKind::unknown_keyword);
+    CHECK(collected.summary.errors >= 1);
+  }
+  SECTION("binary") {
+    SourceManager encode_sources;
+    driver::ConvertResult bytes = driver::encode({kExample}, {}, encode_sources, collected);
+    REQUIRE(bytes.outcome == driver::Outcome::ok);
+    const std::string spb = temp.write("fig10.spb", bytes.output);
+    driver::FormatResult result = driver::format({spb}, {}, sources, collected);
+    CHECK(result.outcome == driver::Outcome::binary_input);
+    CHECK(result.binary_input == spb);
+  }
+}
+
+TEST_CASE("convert writes one playbook in the syntax asked for, and back", "[driver]") {
+  TempFiles temp;
+  driver::CollectingConsumer collected;
+  driver::ConvertOptions to_xml;
+  to_xml.to = driver::Target::xml;
+  SourceManager sources;
+  driver::ConvertResult xml = driver::convert({kExample}, to_xml, sources, collected);
+  REQUIRE(xml.outcome == driver::Outcome::ok);
+  CHECK(xml.output.find("<playbook") != std::string::npos);
+
+  const std::string xml_path = temp.write("fig10.xml", xml.output);
+  driver::ConvertOptions to_sexpr;  // Target::sexpr
+  SourceManager back_sources;
+  driver::ConvertResult sexpr = driver::convert({xml_path}, to_sexpr, back_sources, collected);
+  REQUIRE(sexpr.outcome == driver::Outcome::ok);
+  CHECK(sexpr.output == read_whole(kExample));
+
+  driver::ConvertOptions to_dot;
+  to_dot.to = driver::Target::dot;
+  SourceManager dot_sources;
+  CHECK(driver::convert({kExample}, to_dot, dot_sources, collected).output.find("digraph") != std::string::npos);
+  CHECK(collected.diagnostics.empty());
+  CHECK(collected.finished == 3);
+}
+
+TEST_CASE("encode gives the binary form, or nothing and the reason", "[driver]") {
+  TempFiles temp;
+  driver::CollectingConsumer collected;
+  SourceManager sources;
+  driver::ConvertResult bytes = driver::encode({kExample}, {}, sources, collected);
+  REQUIRE(bytes.outcome == driver::Outcome::ok);
+  CHECK(bytes.output.substr(0, 4) == "\x89SPB");
+
+  const std::string missing = temp.write("x.setplay", "") + ".missing";
+  SourceManager missing_sources;
+  driver::ConvertResult none = driver::encode({missing}, {}, missing_sources, collected);
+  CHECK(none.outcome == driver::Outcome::io_failed);
+  CHECK(none.output.empty());
+  REQUIRE_FALSE(collected.diagnostics.empty());
+  CHECK(collected.diagnostics.back().kind == DiagnosticKind::cannot_read);
+}
