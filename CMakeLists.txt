@@ -19,7 +19,17 @@ include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 
 find_package(fmt 9 REQUIRED)
+# Start-up time (docs/performance.md, "Start-up"): each shared library the tool
+# loads adds its symbol lookups to every start. Program Options is linked
+# statically and toml++ used header-only (setplay_toml), so that the tool
+# loads only libstdc++, fmt and tinyxml2 beside the C library.
+set(Boost_USE_STATIC_LIBS ON)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(tomlplusplus REQUIRED)
+add_library(setplay_toml INTERFACE)
+target_include_directories(setplay_toml SYSTEM INTERFACE
+                           $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(setplay_toml INTERFACE TOML_HEADER_ONLY=1)
 
 # Layers point one way: diagnostics <- ir <- frontend/semantic/backends <- driver <- cli.
 add_subdirectory(diagnostics)

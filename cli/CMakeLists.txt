@@ -33,9 +33,8 @@ set(SETPLAY_DOCS_URL "https://setplaytool.invalid/docs/" CACHE STRING
     "where docs/ is published (ends in /): SARIF rules link to their page there")
 target_compile_definitions(setplaytool PRIVATE SETPLAY_DOCS_URL="${SETPLAY_DOCS_URL}")
 # The project configuration, setplaytool.toml (toml++).
-find_package(tomlplusplus REQUIRED)
 target_sources(setplaytool PRIVATE config.cpp)
-target_link_libraries(setplaytool PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(setplaytool PRIVATE setplay_toml)
 # `simulate`: the execution engine in a kinematic world (docs/runtime.md).
 find_package(nlohmann_json REQUIRED)
 target_sources(setplaytool PRIVATE simulate_verb.cpp simulate_report.cpp simulate_page.cpp simulate_replay.cpp)

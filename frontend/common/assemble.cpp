@@ -2,19 +2,17 @@
 
 #include <utility>
 
+#include "setplay/syntax/empty_forms.hpp"
+#include "setplay/syntax/forms.hpp"
+
 namespace setplay::assemble {
 
-bool is_plain_action(std::string_view h) {
-  return h == "shoot" || h == "hold" || h == "intercept" || h == "stop" || h == "markGoal" || h == "receiveBall";
-}
-
-ActionValue plain_action(std::string_view h) {
-  if (h == "shoot") return ir::ActShoot{};
-  if (h == "hold") return ir::ActHold{};
-  if (h == "intercept") return ir::ActIntercept{};
-  if (h == "stop") return ir::ActStop{};
-  if (h == "markGoal") return ir::ActMarkGoal{};
-  return ir::ActReceiveBall{};
+std::optional<ActionValue> plain_action(std::string_view h) {
+  auto row = syntax::find(syntax::Kind::action, syntax::Syntax::sexpr, h);
+  if (!row) row = syntax::find(syntax::Kind::action, syntax::Syntax::xml, h);
+  ActionValue value;
+  if (!row || !syntax::emplace_empty(value, syntax::place_in_kind(*row))) return std::nullopt;
+  return value;
 }
 
 bool is_region_action(std::string_view h) { return h == "pos" || h == "oline" || h == "clear" || h == "dribble"; }

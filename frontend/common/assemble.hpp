@@ -15,9 +15,10 @@ namespace setplay::assemble {
 using ActionValue = decltype(ir::Action::value);
 using ConditionValue = decltype(ir::Condition::value);
 
-// shoot, hold, intercept, stop, markGoal, receiveBall: actions without arguments.
-bool is_plain_action(std::string_view head);
-ActionValue plain_action(std::string_view head);
+// An action without arguments (shoot, hold, …): any action row of the
+// language table whose IR alternative is an empty struct, so a new one needs
+// no code here. Nothing for any other head.
+std::optional<ActionValue> plain_action(std::string_view head);
 // pos, oline, clear, dribble: one region.
 bool is_region_action(std::string_view head);
 ActionValue region_action(std::string_view head, ir::Region region);

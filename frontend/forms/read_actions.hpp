@@ -17,11 +17,11 @@ std::optional<ir::Action> read_action(C& c) {
   if (!head) return std::nullopt;
   const std::string_view h = *head;
 
-  if (assemble::is_plain_action(h)) {
+  if (auto plain = assemble::plain_action(h)) {
     auto range = c.no_arguments();
     if (!range) return std::nullopt;
     act.range = *range;
-    act.value = assemble::plain_action(h);
+    act.value = std::move(*plain);
     return act;
   }
   if (h == "seq") {

@@ -15,18 +15,20 @@ set_tests_properties(compat/oracle-differential PROPERTIES SKIP_RETURN_CODE 77 T
 
 # The mutation campaign's program (libsetplay_diff.cpp): the library's parser
 # compiled from its own folder, as it is (its warnings and sanitizer findings
-# are its own), beside setplaytool's libraries. Only when the folder exists.
+# are its own), beside setplaytool's libraries. Only when the folder exists,
+# and only on request (scripts/compat_bench.sh builds it): its nine Spirit
+# Classic units would cost every build minutes that no test needs.
 set(oracle_units parameter object playerReference region cond clangaction directive setplay)
 if(EXISTS ${SETPLAY_ORACLE_DIR}/src/lib.h)
   find_package(Boost REQUIRED)
   list(TRANSFORM oracle_units PREPEND ${SETPLAY_ORACLE_DIR}/src/)
   list(TRANSFORM oracle_units APPEND .cpp)
-  add_library(libsetplay_oracle_parser STATIC ${oracle_units})
+  add_library(libsetplay_oracle_parser STATIC EXCLUDE_FROM_ALL ${oracle_units})
   target_include_directories(libsetplay_oracle_parser SYSTEM PUBLIC ${SETPLAY_ORACLE_DIR}/src)
   target_link_libraries(libsetplay_oracle_parser PRIVATE Boost::headers)
   set_target_properties(libsetplay_oracle_parser PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS ON)
   target_compile_options(libsetplay_oracle_parser PRIVATE -w -O2 -fno-sanitize=all)
-  add_executable(libsetplay_diff libsetplay_diff.cpp)
+  add_executable(libsetplay_diff EXCLUDE_FROM_ALL libsetplay_diff.cpp)
   target_link_libraries(libsetplay_diff PRIVATE libsetplay_oracle_parser setplay::frontend setplay::semantic
                         setplay::backends setplay_irgen fmt::fmt)
   setplay_warnings(libsetplay_diff)

@@ -128,8 +128,10 @@ def misreadings(rules_md):
 
 
 def no_setplay(path):
-    with open(path, encoding="utf-8", errors="replace") as f:
-        return all(line.lstrip().startswith(";") or not line.strip() for line in f)
+    """A file of `;` comments alone. Lines end at \n only, as for the reader:
+    a carriage return inside a comment does not end it."""
+    with open(path, encoding="utf-8", errors="replace", newline="") as f:
+        return all(line.lstrip().startswith(";") or not line.strip() for line in f.read().split("\n"))
 
 
 def lint_batch(tool, options, paths):

@@ -65,14 +65,16 @@ const Case kCases[] = {
      "invalid `ppos :min`: 12 is not in 0..11"},
     {"ppos :max -1", [](ir::Playbook& pb) { std::get<ir::Integer>(ppos_of(pb).max->value).value = -1; },
      "invalid `ppos :max`: -1 is not in 0..11"},
-    {"negative time",
-     [](ir::Playbook& pb) { std::get<ir::CondTime>(and_of(pb).operands.at(0).value).value.value = -1; },
-     "invalid `time` value: -1 is not in 0..2147483647"},
-    {"goal_diff below -(2^31-1)",
+    // A negative time is legal (the original library reads any int there;
+    // docs/language-decisions.md): past 32 bits it is not.
+    {"time past 2^31-1",
+     [](ir::Playbook& pb) { std::get<ir::CondTime>(and_of(pb).operands.at(0).value).value.value = std::int64_t{1} << 31; },
+     "invalid `time` value: 2147483648 is not in -2147483648..2147483647"},
+    {"goal_diff below -2^31",
      [](ir::Playbook& pb) {
-       std::get<ir::CondGoalDiff>(finish_of(pb).condition->value).value.value = -(std::int64_t{1} << 31);
+       std::get<ir::CondGoalDiff>(finish_of(pb).condition->value).value.value = -(std::int64_t{1} << 31) - 1;
      },
-     "invalid `goal_diff` value: -2147483648 is not in -2147483647..2147483647"},
+     "invalid `goal_diff` value: -2147483649 is not in -2147483648..2147483647"},
     {"empty setplay players", [](ir::Playbook& pb) { setplay_of(pb).players.items.clear(); },
      "invalid player list: it is empty"},
     {"empty directive players", [](ir::Playbook& pb) { directive_of(pb).players.items.clear(); },
