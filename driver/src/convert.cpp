@@ -23,6 +23,7 @@ bool format_inputs(const std::vector<std::string>& paths, const WriterOptions& w
     in.format = detect_format(sources.file(file).text());
     ReadOptions options;
     options.format = in.format;
+    options.libsetplay_spelling = writer.sexpr.libsetplay;
     ir::Comments trailing;
     if (in.format == InputFormat::xml) {
       XmlStreamWriter out;
@@ -93,7 +94,7 @@ ConvertResult convert(const std::vector<std::string>& paths, const ConvertOption
   ConvertResult result;
   DiagnosticEngine diagnostics(options.max_errors);
   // dot draws the playbook; its inputs are read as for any text target.
-  Inputs inputs = read_inputs(paths, sources, diagnostics, options.from);
+  Inputs inputs = read_inputs(paths, sources, diagnostics, options.from, options.writer.sexpr.libsetplay);
   const std::size_t files = inputs.files.size();
   // XML's limits are checked per input, where the positions still fit.
   if (!inputs.io_failed && !diagnostics.has_errors() && options.to == Target::xml) {

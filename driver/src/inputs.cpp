@@ -25,7 +25,7 @@ bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sour
 }
 
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   std::optional<InputFormat> format) {
+                   std::optional<InputFormat> format, bool libsetplay_spelling) {
   Inputs inputs;
   inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
     Input in;
@@ -34,6 +34,7 @@ Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources
     in.format = format.value_or(detect_format(sources.file(file).text()));
     ReadOptions options;
     options.format = in.format;
+    options.libsetplay_spelling = libsetplay_spelling;
     in.playbook = read_source(sources, file, diagnostics, options);
     inputs.files.push_back(std::move(in));
   });

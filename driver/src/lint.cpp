@@ -23,12 +23,14 @@ FileFindings lint_file(const SourceManager& sources, FileId file, const CheckOpt
   // large file costs the memory of one setplay. Its findings wait until
   // the file is read, so that they follow the reader's, as with check().
   std::vector<Diagnostic> findings;
+  ReadOptions read;
+  read.libsetplay_spelling = checks.compat_libsetplay;
   read_source_each(sources, file, local, [&](ir::Setplay&& sp) {
     // Setplays the reader could only partly read are skipped; the others
     // in the same file are still checked.
     if (!local.limit_reached()) check_setplay(sp, file, findings, checks);
     result.setplays.push_back(summarize(sp, file));
-  });
+  }, read);
   if (!local.limit_reached()) {
     for (Diagnostic& d : findings) local.report(std::move(d));
   }

@@ -24,7 +24,9 @@ ir::Playbook read_sexpr(const SourceManager& sources, FileId file, DiagnosticEng
                         const ReadOptions& options) {
   sexpr::Parser parser(sources.file(file).text(), file, diagnostics, options);
   ir::Playbook book = parser.playbook();
-  for (ir::Setplay& sp : book.setplays) lexical::note_libsetplay_spelling(sources.file(file).text(), sp);
+  if (options.libsetplay_spelling) {
+    for (ir::Setplay& sp : book.setplays) lexical::note_libsetplay_spelling(sources.file(file).text(), sp);
+  }
   return book;
 }
 
@@ -85,7 +87,7 @@ ir::Comments read_source_each(const SourceManager& sources, FileId file, Diagnos
   if (format == InputFormat::sexpr) {
     sexpr::Parser parser(sources.file(file).text(), file, diagnostics, options);
     return parser.each_setplay([&](ir::Setplay&& sp) {
-      lexical::note_libsetplay_spelling(sources.file(file).text(), sp);
+      if (options.libsetplay_spelling) lexical::note_libsetplay_spelling(sources.file(file).text(), sp);
       handle(std::move(sp));
     });
   }

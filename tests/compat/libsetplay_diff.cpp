@@ -117,7 +117,9 @@ ToolResult tool_check(const std::string& text) {
   setplay::SourceManager sources;
   setplay::FileId file = sources.add("input.setplay", text);
   setplay::DiagnosticEngine diagnostics;
-  r.book = setplay::read_source(sources, file, diagnostics);
+  setplay::ReadOptions read;
+  read.libsetplay_spelling = true;  // what --compat libsetplay checks
+  r.book = setplay::read_source(sources, file, diagnostics, read);
   r.read_clean = !diagnostics.has_errors();
   std::vector<setplay::Diagnostic> found = diagnostics.take();
   setplay::CheckOptions compat;

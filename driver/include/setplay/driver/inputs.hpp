@@ -34,8 +34,9 @@ bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sour
 
 // Expands PATH... (see expand_paths) and reads every file; `format` forces
 // the syntax instead of detecting it from the content.
+// `libsetplay_spelling`: record what --dialect libsetplay checks (ReadOptions).
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   std::optional<InputFormat> format = std::nullopt);
+                   std::optional<InputFormat> format = std::nullopt, bool libsetplay_spelling = false);
 
 // The inputs' setplays as one playbook, in order (convert, encode). Comments
 // after the last setplay of one file stand before the first setplay of the

@@ -31,6 +31,10 @@ InputFormat detect_format(std::string_view text);
 struct ReadOptions {
   std::size_t max_depth = kDefaultMaxDepth;
   std::optional<InputFormat> format;  // forces the syntax instead of detecting it
+  // Record the raw-text facts that only `--compat libsetplay` and
+  // `--dialect libsetplay` use (ir::Setplay::spelling, SP1309-SP1317). A scan
+  // of every setplay's text: 7% of `lint`'s time, so off unless asked for.
+  bool libsetplay_spelling = false;
 };
 
 // Reads an s-expression playbook. Every error is reported to `diagnostics`;
