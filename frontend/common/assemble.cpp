@@ -1,17 +1,46 @@
 #include "assemble.hpp"
 
+#include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "setplay/syntax/empty_forms.hpp"
 #include "setplay/syntax/forms.hpp"
 
 namespace setplay::assemble {
 
+namespace {
+// The action rows in table order, each with its place in the IR variant and
+// whether that alternative is empty: worked out once, so that reading an
+// action does not search the whole table twice (issue 16's slowdown).
+struct ActionRow {
+  std::string_view sexpr, xml;
+  std::size_t place;
+  bool empty;
+};
+
+const std::vector<ActionRow>& action_rows() {
+  static const std::vector<ActionRow> rows = [] {
+    std::vector<ActionRow> out;
+    for (const syntax::Form& f : syntax::kForms) {
+      if (f.kind != syntax::Kind::action) continue;
+      ActionValue probe;
+      std::size_t place = syntax::place_in_kind(f.id);
+      out.push_back({f.head, f.xml, place, syntax::emplace_empty(probe, place)});
+    }
+    return out;
+  }();
+  return rows;
+}
+}  // namespace
+
 std::optional<ActionValue> plain_action(std::string_view h) {
-  auto row = syntax::find(syntax::Kind::action, syntax::Syntax::sexpr, h);
-  if (!row) row = syntax::find(syntax::Kind::action, syntax::Syntax::xml, h);
+  const auto& rows = action_rows();
+  // The s-expression spelling first, then the XML one, as syntax::find would.
+  auto row = std::find_if(rows.begin(), rows.end(), [&](const ActionRow& r) { return r.sexpr == h; });
+  if (row == rows.end()) row = std::find_if(rows.begin(), rows.end(), [&](const ActionRow& r) { return r.xml == h; });
   ActionValue value;
-  if (!row || !syntax::emplace_empty(value, syntax::place_in_kind(*row))) return std::nullopt;
+  if (row == rows.end() || !row->empty || !syntax::emplace_empty(value, row->place)) return std::nullopt;
   return value;
 }
 

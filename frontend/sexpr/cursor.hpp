@@ -103,23 +103,22 @@ class Cursor::Keywords {
   // The value of the current key.
   std::optional<ir::Region> region() { return p_.region(); }
   std::optional<ir::PlayerList> player_list(bool declaring = false) {
-    return p_.player_list(fmt::format(":{}", keys_[key_].name), declaring);
+    return p_.player_list(What(keys_[key_].name, What::Style::plain_key), declaring);
   }
-  std::optional<ir::IntegerValue> integer_value() { return p_.integer_value(what()); }
-  std::optional<ir::DecimalValue> decimal() { return p_.decimal(what()); }
+  std::optional<ir::IntegerValue> integer_value() { return p_.integer_value(key_what()); }
+  std::optional<ir::DecimalValue> decimal() { return p_.decimal(key_what()); }
   std::optional<ir::Object> object() { return p_.object(); }
   std::optional<ir::Point> point() { return p_.point(); }
   std::optional<ir::Condition> condition() { return p_.condition(); }
   std::optional<ir::PlayerRef> player() { return p_.player_ref(); }
-  std::optional<ir::Number> number(bool non_negative) { return p_.number(what(), non_negative); }
+  std::optional<ir::Number> number(bool non_negative) { return p_.number(key_what(), non_negative); }
   std::optional<ir::Integer> integer(std::string_view what, std::int64_t min, std::int64_t max) {
     return p_.integer(what, min, max);
   }
   // A list of `items` (or a lone item): calls item(Cursor&) for each.
   template <typename F>
   bool list(Items items, bool allow_empty, bool& bare_single, SourceRange& range, F item) {
-    std::string key = fmt::format(":{}", keys_[key_].name);
-    return p_.list_of(items, key, allow_empty, bare_single, range, [&] {
+    return p_.list_of(items, What(keys_[key_].name, What::Style::plain_key), allow_empty, bare_single, range, [&] {
       Cursor sub(p_);
       return item(sub);
     });
@@ -144,7 +143,7 @@ class Cursor::Keywords {
     return p_.loc(list->paren);
   }
   std::optional<ir::Integer> player_number();
-  std::optional<std::string> name_value() { return p_.name_value(what()); }
+  std::optional<std::string> name_value() { return p_.name_value(key_what()); }
   // A bare word of a closed set (a team, a ball-move type): its value; a
   // word or number outside the set is reported as `unknown`, anything else
   // as not `expected`.
@@ -174,7 +173,8 @@ class Cursor::Keywords {
   void steps(F item);
 
   // The current key in a message: "`:id`".
-  std::string what() const { return fmt::format("`:{}`", keys_[key_].name); }
+  std::string what() const { return key_what().str(); }
+  What key_what() const { return What(keys_[key_].name, What::Style::key); }
 
  private:
 

@@ -111,18 +111,10 @@ void Lexer::skip_space_and_comments(Token& token) {
     } else if (c == ' ' || c == '\t' || c == '\r') {
       ++pos_;
     } else if (c == ';') {
-      std::size_t end = text_.find('\n', pos_);
-      if (end == std::string_view::npos) end = text_.size();
+      std::size_t end = comment_end(pos_);
       check_text_bytes(pos_, end);
-      std::string_view body = text_.substr(pos_ + 1, end - pos_ - 1);
-      // Every trailing CR goes, not just the one of a CRLF: the writer ends the
-      // line with `\n`, so a CR it kept would be dropped on the next read and
-      // `fmt` would not be idempotent (found by fuzzing).
-      while (!body.empty() && body.back() == '\r') body.remove_suffix(1);
-      if (token.comments.empty()) {
-        token.first_comment = {static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(end)};
-      }
-      token.comments.emplace_back(body);
+      if (!token.has_comments()) token.comments.begin = static_cast<std::uint32_t>(pos_);
+      token.comments.end = static_cast<std::uint32_t>(end);
       pos_ = end;
     } else if (c == '\0' || (static_cast<unsigned char>(c) >= 0x80 && utf8_sequence(text_, pos_) == 0)) {
       // Bad bytes between tokens are reported and skipped like space.
@@ -135,6 +127,32 @@ void Lexer::skip_space_and_comments(Token& token) {
     }
     in_bad_run = false;
   }
+}
+
+std::size_t Lexer::comment_end(std::size_t semicolon) const {
+  std::size_t end = text_.find('\n', semicolon);
+  return end == std::string_view::npos ? text_.size() : end;
+}
+
+void Lexer::comments(const Token& token, ir::Comments& out) const {
+  // Between the comments there is only space and bad bytes (reported when
+  // lexed), and no `;` is part of a multi-byte sequence: each `;` starts one.
+  for (std::size_t i = token.comments.begin; i < token.comments.end; ++i) {
+    if (text_[i] != ';') continue;
+    std::size_t end = comment_end(i);
+    std::string_view body = text_.substr(i + 1, end - i - 1);
+    // Every trailing CR goes, not just the one of a CRLF: the writer ends the
+    // line with `\n`, so a CR it kept would be dropped on the next read and
+    // `fmt` would not be idempotent (found by fuzzing).
+    while (!body.empty() && body.back() == '\r') body.remove_suffix(1);
+    out.emplace_back(body);
+    i = end;
+  }
+}
+
+SourceRange Lexer::first_comment(const Token& token) const {
+  if (!token.has_comments()) return {};
+  return {token.comments.begin, static_cast<std::uint32_t>(comment_end(token.comments.begin))};
 }
 
 Token Lexer::make(TokenKind kind, std::size_t begin, std::size_t end) {
@@ -258,8 +276,7 @@ Token Lexer::next() {
   }();
   after_comment_key_ = t.kind == TokenKind::keyword && t.text == "comment";
   after_version_key_ = t.kind == TokenKind::keyword && t.text == "version";
-  t.comments = std::move(leading.comments);
-  t.first_comment = leading.first_comment;
+  t.comments = leading.comments;
   t.prev_end = prev_end_;
   t.line_start = first_on_line;
   t.column = static_cast<std::uint32_t>(t.range.begin - line_begin + 1);

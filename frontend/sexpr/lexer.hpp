@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "setplay/diagnostics/engine.hpp"
+#include "setplay/ir/ir.hpp"
 #include "token.hpp"
 
 namespace setplay::sexpr {
@@ -15,11 +16,16 @@ class Lexer {
   Lexer(std::string_view text, FileId file, DiagnosticEngine& diagnostics);
 
   Token next();
+  // The comments before `token`, one string per `;` line (trailing CRs
+  // dropped), appended to `out`; where the first of them is.
+  void comments(const Token& token, ir::Comments& out) const;
+  SourceRange first_comment(const Token& token) const;
   // True once a `:comment` text ran to the end of the file (already reported).
   bool unterminated_text() const { return unterminated_text_; }
 
  private:
   void skip_space_and_comments(Token& token);
+  std::size_t comment_end(std::size_t semicolon) const;
   Token make(TokenKind kind, std::size_t begin, std::size_t end);
   Token lex_free_text(std::size_t open);
   // Checks bytes that may hold any UTF-8 text (comments, free text).

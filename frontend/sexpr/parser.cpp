@@ -23,10 +23,11 @@ Parser::Parser(std::string_view text, FileId file, DiagnosticEngine& diagnostics
 }
 
 void Parser::advance() {
-  if (!tok_.comments.empty()) {
+  if (tok_.has_comments()) {
     ir::Comments& sink = sinks_.empty() ? orphan_comments_ : *sinks_.back();
-    note_spelling(ir::SpellingNote::Kind::line_comment, tok_.first_comment);
-    for (auto& c : tok_.comments) sink.push_back(std::move(c));
+    note_spelling(ir::SpellingNote::Kind::line_comment, lexer_.first_comment(tok_));
+    lexer_.comments(tok_, sink);
+    tok_.comments = {};
   }
   if (tok_.kind == TokenKind::eof) return;
   if (tok_.kind == TokenKind::free_text) last_free_text_ = tok_;
@@ -443,9 +444,9 @@ std::uint32_t KeywordArgs::finish() {
 
 // ------------------------------------------------------------ scalars
 
-std::optional<ir::Number> Parser::number(std::string_view what, bool non_negative) {
+std::optional<ir::Number> Parser::number(What what, bool non_negative) {
   if (tok_.kind != TokenKind::number) {
-    if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("a number for {}", what), found()));
+    if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("a number for {}", what.str()), found()));
     skip_datum();
     return std::nullopt;
   }
@@ -454,13 +455,13 @@ std::optional<ir::Number> Parser::number(std::string_view what, bool non_negativ
   auto [ptr, ec] = std::from_chars(spelled.data(), spelled.data() + spelled.size(), n.value);
   (void)ptr;
   if (ec != std::errc()) {
-    report(diag::number_out_of_range(loc(tok_.range), what, "representable as a 64-bit floating-point number",
+    report(diag::number_out_of_range(loc(tok_.range), what.str(), "representable as a 64-bit floating-point number",
                                      tok_.text.substr(0, 40)));
     advance();
     return std::nullopt;
   }
   if (non_negative && n.value < 0) {
-    report(diag::number_out_of_range(loc(tok_.range), what, "non-negative", tok_.text));
+    report(diag::number_out_of_range(loc(tok_.range), what.str(), "non-negative", tok_.text));
     advance();
     return std::nullopt;
   }
@@ -469,15 +470,15 @@ std::optional<ir::Number> Parser::number(std::string_view what, bool non_negativ
   return n;
 }
 
-std::optional<ir::Integer> Parser::integer(std::string_view what, std::int64_t min, std::int64_t max) {
+std::optional<ir::Integer> Parser::integer(What what, std::int64_t min, std::int64_t max) {
   if (tok_.kind != TokenKind::number) {
-    if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("an integer for {}", what), found()));
+    if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("an integer for {}", what.str()), found()));
     skip_datum();
     return std::nullopt;
   }
   std::string_view text = tok_.text;
   if (text.find_first_of(".eE") != std::string_view::npos) {
-    report(diag::expected_integer(loc(tok_.range), what, text));
+    report(diag::expected_integer(loc(tok_.range), what.str(), text));
     advance();
     return std::nullopt;
   }
@@ -486,7 +487,7 @@ std::optional<ir::Integer> Parser::integer(std::string_view what, std::int64_t m
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n.value);
   (void)ptr;
   if (ec != std::errc() || n.value < min || n.value > max) {
-    report(diag::number_out_of_range(loc(tok_.range), what, fmt::format("in {}..{}", min, max),
+    report(diag::number_out_of_range(loc(tok_.range), what.str(), fmt::format("in {}..{}", min, max),
                                      tok_.text.size() > 40 ? fmt::format("{}...", tok_.text.substr(0, 40))
                                                            : std::string(tok_.text)));
     advance();
@@ -496,9 +497,9 @@ std::optional<ir::Integer> Parser::integer(std::string_view what, std::int64_t m
   return n;
 }
 
-std::optional<std::string> Parser::name_value(std::string_view what) {
+std::optional<std::string> Parser::name_value(What what) {
   if (tok_.kind != TokenKind::name) {
-    if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("a name for {}", what), found()));
+    if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("a name for {}", what.str()), found()));
     skip_datum();
     return std::nullopt;
   }

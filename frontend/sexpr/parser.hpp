@@ -15,6 +15,7 @@
 #include "../forms/comment_sink.hpp"
 #include "forms.hpp"
 #include "lexer.hpp"
+#include "what.hpp"
 #include "setplay/frontend/read.hpp"
 
 namespace setplay::sexpr {
@@ -40,15 +41,15 @@ class Parser {
   std::optional<ir::Action> action();
   std::optional<ir::Condition> condition();
   std::optional<ir::PlayerRef> player_ref(bool in_players_list = false);
-  std::optional<ir::PlayerList> player_list(std::string_view key, bool in_players_list = false);
+  std::optional<ir::PlayerList> player_list(What key, bool in_players_list = false);
   std::optional<ir::Point> point();
   std::optional<ir::Region> region();
   std::optional<ir::Object> object();
-  std::optional<ir::DecimalValue> decimal(std::string_view what);
-  std::optional<ir::IntegerValue> integer_value(std::string_view what);
-  std::optional<ir::Number> number(std::string_view what, bool non_negative);
-  std::optional<ir::Integer> integer(std::string_view what, std::int64_t min, std::int64_t max);
-  std::optional<std::string> name_value(std::string_view what);
+  std::optional<ir::DecimalValue> decimal(What what);
+  std::optional<ir::IntegerValue> integer_value(What what);
+  std::optional<ir::Number> number(What what, bool non_negative);
+  std::optional<ir::Integer> integer(What what, std::int64_t min, std::int64_t max);
+  std::optional<std::string> name_value(What what);
 
   // --- an open form `(head ...` on the stack ---
   struct Form {
@@ -89,7 +90,7 @@ class Parser {
   // For a list where one element is accepted without `(list ...)`:
   // calls `item` once per element; returns false if the list could not be read.
   template <typename F>
-  bool list_of(Items items, std::string_view key, bool allow_empty, bool& bare_single, SourceRange& range, F item);
+  bool list_of(Items items, What key, bool allow_empty, bool& bare_single, SourceRange& range, F item);
 
   // --- tokens and diagnostics ---
   const Token& tok() const { return tok_; }
@@ -108,8 +109,13 @@ class Parser {
   bool truncated() const { return eof_reported_; }
   std::size_t error_count() const { return diagnostics_.error_count(); }
   ir::Comments take_comments() {
-    if (!tok_.comments.empty()) note_spelling(ir::SpellingNote::Kind::line_comment, tok_.first_comment);
-    return std::move(tok_.comments);
+    ir::Comments taken;
+    if (tok_.has_comments()) {
+      note_spelling(ir::SpellingNote::Kind::line_comment, lexer_.first_comment(tok_));
+      lexer_.comments(tok_, taken);
+      tok_.comments = {};
+    }
+    return taken;
   }
   // Reports that the current token is not `expected` (unless it reveals a
   // missing `)`) and skips it.
@@ -203,7 +209,7 @@ class KeywordArgs {
 };
 
 template <typename F>
-bool Parser::list_of(Items items, std::string_view key, bool allow_empty, bool& bare_single, SourceRange& range,
+bool Parser::list_of(Items items, What key, bool allow_empty, bool& bare_single, SourceRange& range,
                      F item) {
   if (kind() == TokenKind::lparen && peek_head() == "list") {
     auto form = open(items);
@@ -217,14 +223,14 @@ bool Parser::list_of(Items items, std::string_view key, bool allow_empty, bool& 
       range = form->range(close(*form));
     } while (reopen_after_extra_paren(*form, items, {range.end - 1, range.end}));
     if (count == 0 && !allow_empty) {
-      report(diag::empty_list(loc(range), key));
+      report(diag::empty_list(loc(range), key.str()));
       return false;
     }
     return true;
   }
   bare_single = true;
   range.begin = tok_.range.begin;
-  note_spelling(ir::SpellingNote::Kind::list_omitted, tok_.range, key);
+  if (spelling_ != nullptr) note_spelling(ir::SpellingNote::Kind::list_omitted, tok_.range, key.str());
   bool ok = item();
   range.end = tok_.prev_end;
   return ok;

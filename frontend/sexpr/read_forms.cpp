@@ -116,7 +116,7 @@ std::optional<ir::Comparison> Cursor::comparison(std::string_view head, SourceRa
     p_.advance();
     if (op && p_.more(*form)) {
       cmp.op = *op;
-      auto value = p_.integer(fmt::format("the `{}` value", head), limits::comparison_minimum(head),
+      auto value = p_.integer(What(head, What::Style::value_of), limits::comparison_minimum(head),
                               limits::kMaxCount);
       if (value) {
         cmp.value = *value;
@@ -171,7 +171,7 @@ std::optional<ir::Integer> Cursor::Keywords::player_number() {
   return number;
 }
 
-std::optional<ir::PlayerList> Parser::player_list(std::string_view key, bool in_players_list) {
+std::optional<ir::PlayerList> Parser::player_list(What key, bool in_players_list) {
   ir::PlayerList list;
   bool ok = list_of(Items::player, key, false, list.bare_single, list.range, [&] {
     auto p = player_ref(in_players_list);

@@ -23,7 +23,7 @@ std::optional<ir::ParamRef> param_form(Parser& p, ir::ParamType type) {
 }
 }  // namespace
 
-std::optional<ir::DecimalValue> Parser::decimal(std::string_view what) {
+std::optional<ir::DecimalValue> Parser::decimal(What what) {
   SourceRange start = tok().range;
   if (kind() == TokenKind::number) {
     auto n = number(what, false);
@@ -41,11 +41,11 @@ std::optional<ir::DecimalValue> Parser::decimal(std::string_view what) {
     SourceRange range = ref->range;
     return ir::DecimalValue{std::move(*ref), range};
   }
-  reject(fmt::format("a number or decimal parameter for {}", what));
+  reject(fmt::format("a number or decimal parameter for {}", what.str()));
   return std::nullopt;
 }
 
-std::optional<ir::IntegerValue> Parser::integer_value(std::string_view what) {
+std::optional<ir::IntegerValue> Parser::integer_value(What what) {
   SourceRange start = tok().range;
   if (kind() == TokenKind::number) {
     auto n = integer(what, 0, limits::kMaxPlayerCount);
@@ -63,7 +63,7 @@ std::optional<ir::IntegerValue> Parser::integer_value(std::string_view what) {
     SourceRange range = ref->range;
     return ir::IntegerValue{std::move(*ref), range};
   }
-  reject(fmt::format("an integer or integer parameter for {}", what));
+  reject(fmt::format("an integer or integer parameter for {}", what.str()));
   return std::nullopt;
 }
 

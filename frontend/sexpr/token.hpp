@@ -5,7 +5,6 @@
 #include <string_view>
 
 #include "setplay/diagnostics/source.hpp"
-#include "setplay/ir/ir.hpp"
 
 namespace setplay::sexpr {
 
@@ -28,8 +27,12 @@ struct Token {
   std::uint32_t prev_end = 0;  // end of the previous token: where a missing `)` goes
   bool line_start = false;   // first token on its line
   std::uint32_t column = 1;  // 1-based byte column
-  ir::Comments comments;     // `;` comments just before this token
-  SourceRange first_comment; // where the first of them is
+  // The `;` comments just before this token: from the first `;` to the end
+  // of the last comment, empty if none. The text is split into comments only
+  // when they are taken (Lexer::comments), so that a token owns no vector
+  // and is copied as plain bytes.
+  SourceRange comments;
+  bool has_comments() const { return comments.end != comments.begin; }
 };
 
 std::string_view describe(TokenKind kind);  // "`(`", "a keyword", "a number", ...

@@ -76,7 +76,9 @@ TEST_CASE("line comments are kept on the next token", "[lexer]") {
   Lexer lexer("; first\n;second\n(", 0, diags);
   auto t = lexer.next();
   CHECK(t.kind == TokenKind::lparen);
-  CHECK(t.comments == std::vector<std::string>{" first", "second"});
+  ir::Comments comments;
+  lexer.comments(t, comments);
+  CHECK(comments == std::vector<std::string>{" first", "second"});
   CHECK(t.line_start);
   CHECK(t.column == 1);
 }

@@ -1,0 +1,41 @@
+// What a message calls the value being read: a phrase ("a step id") or a
+// keyword, spelled out only when a message is made. Formatting "`:x`" for
+// every value read, as the cursor did, cost 8% of a clean read (issue 16).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <fmt/format.h>
+
+namespace setplay::sexpr {
+
+class What {
+ public:
+  enum class Style : unsigned char {
+    phrase,     // as written
+    key,        // "`:x`"
+    plain_key,  // ":x"
+    value_of,   // "the `x` value"
+  };
+  // Implicit: a phrase stands where a What is taken.
+  What(std::string_view phrase) : text_(phrase) {}  // NOLINT(google-explicit-constructor)
+  What(const char* phrase) : text_(phrase) {}       // NOLINT(google-explicit-constructor)
+  What(std::string_view text, Style style) : text_(text), style_(style) {}
+
+  std::string str() const {
+    switch (style_) {
+      case Style::phrase: break;
+      case Style::key: return fmt::format("`:{}`", text_);
+      case Style::plain_key: return fmt::format(":{}", text_);
+      case Style::value_of: return fmt::format("the `{}` value", text_);
+    }
+    return std::string(text_);
+  }
+
+ private:
+  std::string_view text_;
+  Style style_ = Style::phrase;
+};
+
+}  // namespace setplay::sexpr
