@@ -101,32 +101,41 @@ void Lexer::check_text_bytes(std::size_t begin, std::size_t end) {
 }
 
 void Lexer::skip_space_and_comments(Token& token) {
+  // On locals, with runs of blanks first: a third of a pretty-printed file
+  // is indentation.
+  const char* const data = text_.data();
+  const std::size_t size = text_.size();
+  std::size_t pos = pos_;
   bool in_bad_run = false;
-  while (pos_ < text_.size()) {
-    char c = text_[pos_];
-    if (c == '\n') {
-      ++pos_;
-      line_begin_ = pos_;
+  while (pos < size) {
+    const char c = data[pos];
+    if (c == ' ') {
+      do ++pos;
+      while (pos < size && data[pos] == ' ');
+    } else if (c == '\n') {
+      ++pos;
+      line_begin_ = pos;
       token_on_line_ = false;
-    } else if (c == ' ' || c == '\t' || c == '\r') {
-      ++pos_;
+    } else if (c == '\t' || c == '\r') {
+      ++pos;
     } else if (c == ';') {
-      std::size_t end = comment_end(pos_);
-      check_text_bytes(pos_, end);
-      if (!token.has_comments()) token.comments.begin = static_cast<std::uint32_t>(pos_);
+      std::size_t end = comment_end(pos);
+      check_text_bytes(pos, end);
+      if (!token.has_comments()) token.comments.begin = static_cast<std::uint32_t>(pos);
       token.comments.end = static_cast<std::uint32_t>(end);
-      pos_ = end;
-    } else if (c == '\0' || (static_cast<unsigned char>(c) >= 0x80 && utf8_sequence(text_, pos_) == 0)) {
+      pos = end;
+    } else if (c == '\0' || (static_cast<unsigned char>(c) >= 0x80 && utf8_sequence(text_, pos) == 0)) {
       // Bad bytes between tokens are reported and skipped like space.
-      if (!in_bad_run) report_bad_byte(pos_);
+      if (!in_bad_run) report_bad_byte(pos);
       in_bad_run = true;
-      ++pos_;
+      ++pos;
       continue;
     } else {
-      return;
+      break;
     }
     in_bad_run = false;
   }
+  pos_ = pos;
 }
 
 std::size_t Lexer::comment_end(std::size_t semicolon) const {

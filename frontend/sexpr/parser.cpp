@@ -288,13 +288,14 @@ void Parser::reject(std::string_view expected) {
 
 std::optional<std::string_view> Parser::expect_form(Items items) {
   std::string_view what = noun(items);
-  std::string article = std::string(what.front() == 'a' || what.front() == 'e' || what.front() == 'i' ||
-                                            what.front() == 'o' || what.front() == 'u'
-                                        ? "an "
-                                        : "a ") +
-                        std::string(what);
+  // Only a message needs "an action": not made for every form read.
+  auto article = [what] {
+    bool vowel = what.front() == 'a' || what.front() == 'e' || what.front() == 'i' || what.front() == 'o' ||
+                 what.front() == 'u';
+    return std::string(vowel ? "an " : "a ") + std::string(what);
+  };
   if (tok_.kind != TokenKind::lparen) {
-    reject(article);
+    reject(article());
     return std::nullopt;
   }
   std::string_view head = peek_head();
@@ -307,7 +308,7 @@ std::optional<std::string_view> Parser::expect_form(Items items) {
   Items other = kind_of_head(head);
   SourceRange head_range = peeked_->range;
   if (other != Items::none && other != items) {
-    report(diag::wrong_value_kind(loc(head_range), article, found()));
+    report(diag::wrong_value_kind(loc(head_range), article(), found()));
   } else {
     auto d = diag::unknown_form(loc(head_range), what, head);
     if (auto near = nearest(head, heads(items))) {
