@@ -40,6 +40,11 @@ bool is_name_char(char c) {
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
+// What skip_space_and_comments consumes or reports besides ' '.
+bool needs_skip(char c) {
+  return c == '\n' || c == '\t' || c == '\r' || c == ';' || c == '\0' || static_cast<unsigned char>(c) >= 0x80;
+}
+
 // Length of a valid UTF-8 sequence at s[i], 0 if invalid.
 std::size_t utf8_sequence(std::string_view s, std::size_t i) { return decode_utf8(s, i).length; }
 
@@ -195,7 +200,9 @@ Token Lexer::lex_free_text(std::size_t open) {
 
 Token Lexer::next() {
   Token leading;  // collects comments
-  skip_space_and_comments(leading);
+  // One blank between tokens is the common case: no call for it.
+  while (pos_ < text_.size() && text_[pos_] == ' ') ++pos_;
+  if (pos_ < text_.size() && needs_skip(text_[pos_])) skip_space_and_comments(leading);
   const std::size_t line_begin = line_begin_;
   const bool first_on_line = !token_on_line_;
   Token t = [&] {
