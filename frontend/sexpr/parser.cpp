@@ -452,7 +452,8 @@ std::optional<ir::Number> Parser::number(What what, bool non_negative) {
     return std::nullopt;
   }
   ir::Number n{0, tok_.range};
-  std::string spelled(tok_.text.front() == '+' ? tok_.text.substr(1) : tok_.text);
+  // Parsed in place: a copy of the digits allocated for every number longer than 15 bytes.
+  std::string_view spelled = tok_.text.front() == '+' ? tok_.text.substr(1) : tok_.text;
   auto [ptr, ec] = std::from_chars(spelled.data(), spelled.data() + spelled.size(), n.value);
   (void)ptr;
   if (ec != std::errc()) {
