@@ -57,6 +57,11 @@ add_executable(setplay-rss rss_read.cpp)
 target_link_libraries(setplay-rss PRIVATE setplay::frontend setplay::diagnostics tinyxml2::tinyxml2)
 setplay_warnings(setplay-rss)
 
+# read_buffer alone, timed in memory: the reader's before/after comparisons.
+add_executable(setplay-read-time read_time.cpp)
+target_link_libraries(setplay-read-time PRIVATE setplay::frontend setplay::diagnostics)
+setplay_warnings(setplay-read-time)
+
 # The peers as processes, timed by run_bench.py like setplaytool itself.
 add_executable(setplay-peer peer_read.cpp)
 target_link_libraries(setplay-peer PRIVATE tinyxml2::tinyxml2)
