@@ -27,20 +27,31 @@ struct VerifyOptions {
   long memory_mb = 1024;
   int repeat = 2, handover = 10;
   std::string tick = "auto";
+  std::string interval = "auto";  // the interval clock's G (docs/verification.md), or off
+  int interval_above = -1;        // ages compared with more ticks than this are coarse (-1: auto)
+  int saturate = 0;               // the saturating clock's top (0: off)
   std::string trail_dir;  // where each violation's trail file goes (empty: none)
 };
 
-constexpr int kAutoTicks = 8;  // a coarse tick: the largest time becomes at most this many ticks
 // Under loss the exact model (tick 1) is searched in the time limit when the
 // largest time is at most this many time units (Fig. 10's 70: about a million
 // states); a perfect channel keeps even the longest times small.
 constexpr int kExactLargest = 80;
+// The interval clock: ages compared with more than kIntervalAbove ticks count
+// in units of G, G chosen so that the largest time is about kIntervalUnits units.
+constexpr int kIntervalAbove = 40;
+constexpr int kIntervalUnits = 10;
 
-// `--tick auto`: exact whenever it fits, else coarse (whose "holds" is no
-// proof, docs/verification.md "Time").
-int auto_tick(const ir::Setplay& setplay, int loss, int handover) {
-  if (loss == 0 || promela_auto_tick(setplay, handover, kExactLargest) == 1) return 1;
-  return promela_auto_tick(setplay, handover, kAutoTicks);
+bool exact_fits(const ir::Setplay& setplay, int loss, int handover) {
+  return loss == 0 || promela_auto_tick(setplay, handover, kExactLargest) == 1;
+}
+
+// `--interval auto`: the exact clock whenever it fits, else the interval
+// clock (an over-approximation: its proofs hold, its violations are replayed
+// in the engine before they are reported, docs/verification.md).
+int auto_interval(const ir::Setplay& setplay, int loss, int handover) {
+  if (exact_fits(setplay, loss, handover)) return 1;
+  return promela_auto_tick(setplay, handover, kIntervalUnits);
 }
 
 int loss_level(const std::string& loss) {
@@ -55,7 +66,10 @@ int loss_level(const std::string& loss) {
 // units. That model is the engine called once every K time units, which is
 // not an over-approximation of the engine called every cycle, so it is never
 // reported as proved (docs/verification.md, "Time").
-enum class Status { proved, coarse, violated, unfinished, failed };
+// `unconfirmed`: the interval clock's pan found a violation whose trail the
+// engine does not replay (a run of the abstraction only): neither proved nor
+// violated.
+enum class Status { proved, coarse, violated, unconfirmed, unfinished, failed };
 
 struct Outcome {
   const PromelaProperty* property = nullptr;
@@ -71,6 +85,7 @@ struct Outcome {
 struct SetplayResult {
   std::string file, setplay, location;
   int tick = 1;
+  int interval = 1;  // G of the interval clock, 1: exact
   std::vector<Outcome> outcomes;
 };
 
@@ -153,11 +168,37 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
   return out;
 }
 
+// Replays a violation of the interval clock's model in the engine
+// (`simulate --replay`, run as a child of this very program); "" when the
+// engine fails the same way, else why it is not confirmed.
+std::string confirm(const Variant& v, const Outcome& out, const TrailMeta& meta, const PromelaLayout& layout,
+                    const std::string& setplay, const VerifyOptions& o) {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error || meta.playbook.empty() || meta.playbook == "-") {
+    return "found by the interval clock; not replayed in the engine (no playbook file to replay it on)";
+  }
+  const std::string path = v.dir + "/" + trail_file_name(setplay, out.property->name);
+  if (!write_file_atomically(path, to_text(trail_document(out.spin_output, meta, layout))).has_value()) {
+    ProcessResult replay = run_process({self.string(), "simulate", std::filesystem::absolute(meta.playbook).string(),
+                                        "--setplay", setplay, "--replay", path},
+                                       v.dir, o.time_limit);
+    if (replay.exit_code == 0) return {};
+    // the replay's last line says where the engine and the model part
+    std::string why = replay.output;
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    why = why.substr(why.rfind('\n') == std::string::npos ? 0 : why.rfind('\n') + 1);
+    return "found by the interval clock, but the engine does not replay it (a run of the abstraction only): " + why;
+  }
+  return "found by the interval clock; its trail could not be written for the replay";
+}
+
 const char* status_name(const Outcome& o) {
   switch (o.status) {
     case Status::proved: return "proved";
     case Status::coarse: return "holds at tick K";
     case Status::violated: return o.warning ? "violated (warning)" : "violated";
+    case Status::unconfirmed: return "not confirmed";
     case Status::unfinished: return "not finished";
     case Status::failed: return "failed";
   }
@@ -172,7 +213,9 @@ void print_text(const std::vector<SetplayResult>& results, const VerifyOptions& 
   for (const SetplayResult& r : results) {
     std::cout << fmt::format("{}:{}: setplay `{}`, loss {}, {} copies, hand-over {} time units, 1 tick = {} time unit{}{}\n",
                              r.file, r.location, r.setplay, o.loss, o.repeat, o.handover, r.tick, r.tick == 1 ? "" : "s",
-                             r.tick == 1 ? " (exact)" : " (times rounded up: --tick 1 for exact time)");
+                             r.tick != 1      ? " (times rounded up: --tick 1 for exact time)"
+                             : r.interval > 1 ? fmt::format(" (the interval clock, G = {}: sound; violations replayed in the engine)", r.interval)
+                                              : std::string(" (exact)"));
     for (const Outcome& out : r.outcomes) {
       std::cout << fmt::format("  {:<17} {:<19} {}\n", out.property->name, status_name(out),
                                out.status == Status::failed ? std::string() : figures(out.pan));
@@ -197,6 +240,7 @@ void print_json(const std::vector<SetplayResult>& results, const VerifyOptions& 
                        {"status", out.status == Status::proved       ? "proved"
                                   : out.status == Status::coarse     ? "holds_at_tick"
                                   : out.status == Status::violated   ? "violated"
+                                  : out.status == Status::unconfirmed ? "not_confirmed"
                                   : out.status == Status::unfinished ? "not_finished"
                                                                      : "failed"},
                        {"severity", out.status == Status::proved                            ? "none"
@@ -223,6 +267,7 @@ void print_json(const std::vector<SetplayResult>& results, const VerifyOptions& 
                         {"location", r.location},
                         {"setplay", r.setplay},
                         {"tick", r.tick},
+                        {"interval", r.interval},
                         {"properties", std::move(properties)}});
   }
   Json document = {{"version", 1},
@@ -277,9 +322,16 @@ int run_verify(int argc, char** argv) {
       ("depth", po::value(&o.depth)->value_name("N"), "pan's search depth bound (default 1000000)")
       ("format", po::value(&o.format)->value_name("text|json|sarif"), "report format (default text, on stdout)")
       ("repeat", po::value(&o.repeat)->value_name("R"), "copies of every message (default 2, docs/runtime.md §6.3)")
-      ("handover", po::value(&o.handover)->value_name("H"), "ticks an old lead repeats a hand-over (default 10)")
+      ("handover", po::value(&o.handover)->value_name("H"),
+       "time units (cycles in 2D, seconds elsewhere) an old lead keeps repeating a hand-over (default 10, docs/runtime.md §6.3)")
       ("tick", po::value(&o.tick)->value_name("K|auto"),
-       "time units per model tick: 1 is exact and the only one that proves; more is coarser and faster, and says \"holds at tick K\" at best (default auto: 1 when it fits, see docs/verification.md)")
+       "time units per model tick: 1 is exact and the only one that proves; more is coarser and faster, and says \"holds at tick K\" at best (default auto: always 1)")
+      ("interval", po::value(&o.interval)->value_name("G|off|auto"),
+       "the interval clock: ages compared with more than 40 ticks count in units of G ticks; sound (its proofs hold), and each violation it finds is replayed in the engine, else reported \"not confirmed\" (default auto: off when the exact search fits, see docs/verification.md)")
+      ("interval-above", po::value(&o.interval_above)->value_name("N"),
+       "with the interval clock, only ages compared with more than N ticks are coarse (default 40)")
+      ("saturate", po::value(&o.saturate)->value_name("E"),
+       "the saturating clock: abort timers count to E ticks, then may fire at any later tick or never (sound; violations replayed)")
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
       ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
       ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),
@@ -302,6 +354,22 @@ int run_verify(int argc, char** argv) {
       o.memory_mb < 16) {
     std::cerr << "setplaytool verify: error: --depth, --time-limit must be positive, --repeat 1..20, --handover 0..100, --memory at least 16\n";
     return kUsageOrIo;
+  }
+  int fixed_interval = 0;  // 0: auto
+  if (o.interval == "off") {
+    fixed_interval = 1;
+  } else if (o.interval != "auto") {
+    try {
+      std::size_t used = 0;
+      fixed_interval = std::stoi(o.interval, &used);
+      if (used != o.interval.size()) fixed_interval = 0;
+    } catch (const std::exception&) {
+      fixed_interval = 0;
+    }
+    if (fixed_interval < 1 || fixed_interval > 1000) {
+      std::cerr << "setplaytool verify: error: --interval must be auto, off or a whole number from 1 to 1000\n";
+      return kUsageOrIo;
+    }
   }
   int fixed_tick = 0;
   if (o.tick != "auto") {
@@ -347,7 +415,10 @@ int run_verify(int argc, char** argv) {
     PromelaOptions popts;
     popts.repeat = o.repeat;
     popts.handover = o.handover;
-    popts.tick = fixed_tick > 0 ? fixed_tick : auto_tick(entry.setplay, loss, o.handover);
+    popts.tick = fixed_tick > 0 ? fixed_tick : 1;
+    popts.interval = fixed_interval > 0 ? fixed_interval : auto_interval(entry.setplay, loss, o.handover);
+    popts.interval_above = o.interval_above >= 0 ? o.interval_above : kIntervalAbove;
+    popts.saturate_at = o.saturate;
     const std::string model = model_text(input, entry, popts);
     const PromelaLayout layout = promela_layout(entry.setplay, popts);
     auto where = [&](long s, long t) -> std::string {
@@ -362,6 +433,7 @@ int run_verify(int argc, char** argv) {
     result.file = input.sources.file(entry.file).path();
     result.setplay = entry.setplay.name;
     result.tick = popts.tick;
+    result.interval = popts.interval;
     result.location = line_col(input.sources, entry.file, entry.setplay.range);
     const std::string root = fmt::format("{}/sp{}", temp.path(), i);
     std::filesystem::create_directory(root);
@@ -370,9 +442,15 @@ int run_verify(int argc, char** argv) {
     Variant world = build_variant(root, "world", model, loss, o);
     for (const PromelaProperty& p : promela_properties()) {
       Outcome out = check(world, p, loss, popts.tick, o, layout, where);
-      if (out.status == Status::violated && !o.trail_dir.empty()) {
-        TrailMeta meta{result.file, entry.setplay.name, p.name, o.loss, p.cooperative,
-                       popts.tick, layout.repeat, o.handover};
+      TrailMeta meta{result.file, entry.setplay.name, p.name, o.loss, p.cooperative,
+                     popts.tick, layout.repeat, o.handover};
+      // The interval clock over-approximates: a violation counts only when
+      // the engine replays its trail.
+      if (out.status == Status::violated && (popts.interval > 1 || popts.saturate_at > 0)) {
+        out.reason = confirm(world, out, meta, layout, entry.setplay.name, o);
+        if (!out.reason.empty()) out.status = Status::unconfirmed;
+      }
+      if ((out.status == Status::violated || out.status == Status::unconfirmed) && !o.trail_dir.empty()) {
         const std::string path = (std::filesystem::path(o.trail_dir) / trail_file_name(entry.setplay.name, p.name)).string();
         if (auto error = write_file_atomically(path, to_text(trail_document(out.spin_output, meta, layout)))) {
           std::cerr << "setplaytool verify: error: " << *error << '\n';
@@ -382,8 +460,10 @@ int run_verify(int argc, char** argv) {
         }
       }
       failed = failed || out.status == Status::failed;
-      // Only a proof passes: a coarse "holds at tick K" is not one.
-      violated = violated || (out.status == Status::violated && !out.warning) || out.status == Status::unfinished ||
+      // Only a proof passes: a coarse "holds at tick K" is not one, nor an
+      // unconfirmed violation (but no_split is a warning either way).
+      violated = violated || (out.status == Status::violated && !out.warning) ||
+                 (out.status == Status::unconfirmed && !out.warning) || out.status == Status::unfinished ||
                  out.status == Status::coarse;
       result.outcomes.push_back(std::move(out));
     }

@@ -88,6 +88,8 @@ struct StepInfo {
   std::vector<TransInfo> trans;
   int end_on_entry = 0;  // 0, or the phase an unconditional finish/abort gives (§6.2)
   SourceRange range;
+  // The interval clock: which of the step's ages count in units of G.
+  bool coarse_wait = false, coarse_prog = false;
 };
 
 struct Model {
@@ -188,6 +190,17 @@ Model build(const ir::Setplay& sp, const PromelaOptions& options) {
   m.abort_cond = sp.abort_condition ? truth(*sp.abort_condition) : Truth::no;
   m.cap = largest + 2;
   m.rules = PromelaTimeRules{options.tick, repeat_ticks(options), m.cap};
+  if (options.saturate_at > 0) {
+    // only the abort timers: a step without one compares its age with CAP
+    // for bounded_leaving, which must stay exact
+    for (StepInfo& st : m.steps) st.coarse_prog = st.abort > options.saturate_at;
+  } else if (options.interval > 1) {
+    for (std::size_t s = 0; s < m.steps.size(); ++s) {
+      StepInfo& st = m.steps[s];
+      st.coarse_wait = st.wait > options.interval_above;
+      st.coarse_prog = m.rules.age_cap(sp.steps[s]) > options.interval_above;
+    }
+  }
   return m;
 }
 
@@ -216,6 +229,21 @@ class Writer {
     return fmt::format("step {} ({})", m_.steps[s].id, at(m_.steps[s].range));
   }
   std::size_t n() const { return m_.robots.size(); }
+  int granule() const { return options_.saturate_at > 0 ? 1 : std::max(1, options_.interval); }
+  int saturate() const { return options_.saturate_at; }
+  // `age >= thr` for an age of robot r: exact, or with the interval clock what
+  // may hold (`must` false) or must hold (`must` true). A count c with the
+  // shared phase ph stands for an exact age in [max(0, (c-1)G + ph + 1), cG + ph]
+  // (docs/verification.md, "The interval clock").
+  std::string age_ge(std::string_view age, std::size_t r, int thr, bool coarse, bool must) const {
+    if (!coarse) return fmt::format("{}[{}] >= {}", age, r, thr);
+    // the saturating clock: a count at its top may be at thr; it never must
+    if (saturate() > 0) return must ? std::string("false") : fmt::format("{}[{}] >= {}", age, r, saturate());
+    if (must) return fmt::format("({0}[{1}] > 0 && ({0}[{1}] - 1) * G + ph + 1 >= {2})", age, r, thr);
+    return fmt::format("({}[{}] * G + ph >= {})", age, r, thr);
+  }
+  // Where a coarse count stops: from there on its lower bound is above thr.
+  int coarse_cap(int thr) const { return (thr + granule() - 1) / granule() + 1; }
   std::size_t terminal() const { return m_.steps.size(); }
   void line(std::string_view text) {
     out_ += text;
@@ -239,6 +267,15 @@ class Writer {
                      options_.handover));
     line(fmt::format("/* One tick is {} time unit(s) of the league; times are rounded up to ticks. */", options_.tick));
     line(fmt::format("#define CAP {}      /* ages stop here: above every time compared with */", m_.cap));
+    if (saturate() > 0) {
+      line(fmt::format("/* The saturating clock: an abort timer of more than {0} ticks counts to {0} and then may fire in any", saturate()));
+      line("   later tick, or never; see docs/verification.md */");
+    }
+    if (granule() > 1) {
+      line(fmt::format("#define G {}        /* the interval clock: an age compared with more than {} ticks counts in units", granule(),
+                       options_.interval_above));
+      line("                     of G ticks against the shared phase ph; see docs/verification.md */");
+    }
     line("#define NONE 255   /* no pending transition */");
     line("#define NEG 255    /* -1 in a message */");
     line("#define START 254  /* the start message S<id> ... */");
@@ -273,6 +310,7 @@ class Writer {
     line("/* §2: a robot's state, one entry per robot. Ages count ticks since t_entry and t_progress. */");
     line("byte phase[N]; byte step[N]; byte pend[N] = NONE;");
     line("byte entry_age[N]; byte prog_age[N];");
+    if (granule() > 1) line("byte ph;  /* the interval clock's phase: the cycle modulo G */");
     line("/* the outbox: up to two messages with copies left; the hand-over repetition (§6.3) */");
     line("byte o0a[N]; byte o0b[N]; byte o0c[N]; byte o1a[N]; byte o1b[N]; byte o1c[N];");
     line("byte o2a[N]; byte o2b[N]; byte o2c[N]; byte o3a[N]; byte o3b[N]; byte o3c[N];");
@@ -519,13 +557,19 @@ class Writer {
       line(fmt::format("     :: phase[{0}] == IDLE && !started ->  /* §3: step 0's lead starts */", me));
       line(fmt::format("        started = 1; moved = 1; phase[{0}] = RUN; step[{0}] = 0; qend({0}, START, 0); printf(\"@p %d {0} 1 0\\n\", cycle)", me));
     }
-    std::string timer;
+    std::string timer, timer_must;
+    bool timer_coarse = false;
     for (std::size_t s = 0; s < m_.steps.size(); ++s) {
-      if (m_.steps[s].abort > 0) {
-        timer += fmt::format("{}(step[{}] == {} && prog_age[{}] >= {})", timer.empty() ? "" : " || ", me, s, me,
-                             m_.steps[s].abort);
+      const StepInfo& st = m_.steps[s];
+      if (st.abort > 0) {
+        timer += fmt::format("{}(step[{}] == {} && {})", timer.empty() ? "" : " || ", me, s,
+                             age_ge("prog_age", me, st.abort, st.coarse_prog, false));
+        timer_must += fmt::format("{}(step[{}] == {} && {})", timer_must.empty() ? "" : " || ", me, s,
+                                  age_ge("prog_age", me, st.abort, st.coarse_prog, true));
+        timer_coarse = timer_coarse || st.coarse_prog;
       }
     }
+    const bool starts = !m_.steps.empty() && m_.steps[0].lead == me;
     if (!timer.empty()) {
       line(fmt::format("     :: phase[{}] == RUN && ({}) ->  /* §6.1.2: abort timer */", me, timer));
       std::string led;
@@ -539,8 +583,14 @@ class Writer {
       }
     }
     // The guards of an `if` are not tried in order: the steps go below an
-    // `else`, so a running timer always wins.
-    line("     :: else ->");
+    // `else`, so a running timer always wins. With the interval clock a timer
+    // that may but need not have run out leaves both ways open.
+    if (timer_coarse) {
+      line(fmt::format("     :: {}!(phase[{}] == RUN && ({})) ->  /* the timer has not surely run out */",
+                       starts ? fmt::format("!(phase[{}] == IDLE && !started) && ", me) : "", me, timer_must));
+    } else {
+      line("     :: else ->");
+    }
     line("     if");
     for (std::size_t s = 0; s < m_.steps.size(); ++s) {
       const StepInfo& st = m_.steps[s];
@@ -564,7 +614,16 @@ class Writer {
         // nothing else happens in this step
       } else {
         line(indent + "if");
-        if (st.lead == me) {
+        if (st.lead == me && st.coarse_wait) {
+          line(fmt::format("{}:: pend[{}] == NONE && {} ->  /* §6.1.4: waitTime may be over (the interval clock) */", indent,
+                           me, age_ge("entry_age", me, st.wait, true, false)));
+          line(fmt::format("{}   if", indent));
+          line(fmt::format("{}   :: !{} -> skip  /* not surely over: not yet */", indent,
+                           age_ge("entry_age", me, st.wait, true, true)));
+          line(fmt::format("{}   :: true ->", indent));
+          decide(me, s, indent + "      ");
+          line(fmt::format("{}   fi", indent));
+        } else if (st.lead == me) {
           line(fmt::format("{}:: pend[{}] == NONE && entry_age[{}] >= {} ->  /* §6.1.4: waitTime is over */", indent, me, me,
                            st.wait));
           decide(me, s, indent + "   ");
@@ -608,6 +667,14 @@ class Writer {
         if (r == s) continue;
         std::string send = fmt::format("inbox[{1}]!sa[{0}],sb[{0}]", s, r);
         std::string trace = fmt::format("printf(\"@m %d {} {} %d %d ", s, r);
+        // A receiver that ignores the copy whatever its fate (§7.3: an ended
+        // robot ignores everything, a running one every start, an idle one
+        // everything but a start, unless a delayed copy could find it
+        // running) gets it without a choice: the copy's other fates change
+        // nothing but the trace and `uncoop`, which only makes liveness hold.
+        line(fmt::format("        if :: phase[{0}] == FIN || phase[{0}] == ABT || (phase[{0}] == RUN && sa[{1}] == START) || (LOSS < 3 && phase[{0}] == IDLE && sa[{1}] != START) ->", r, s));
+        line(fmt::format("           {}; {}0\\n\", cycle, sa[{}], sb[{}])  /* ignored whatever its fate */", send, trace, s, s));
+        line("        :: else ->");
         line("        if");
         line(fmt::format("        :: {}; {}0\\n\", cycle, sa[{}], sb[{}])", send, trace, s, s));
         line(fmt::format("        :: LOSS >= 1 -> uncoop = 1; {}1\\n\", cycle, sa[{}], sb[{}])  /* lost */", trace, s, s));
@@ -616,6 +683,7 @@ class Writer {
         line(fmt::format("        :: !nlate[{1}] -> uncoop = 1; na[{1}] = sa[{0}]; nb[{1}] = sb[{0}]; nlate[{1}] = 1; {2}3\\n\", cycle, sa[{0}], sb[{0}])  /* delayed */",
                          s, r, trace));
         line("#endif");
+        line("        fi");
         line("        fi;");
       }
       line(fmt::format("        said[{0}] = 0; sa[{0}] = 0; sb[{0}] = 0", s));
@@ -631,6 +699,7 @@ class Writer {
     line("#endif");
     line("     /* one tick */");
     line("     d_step {");
+    if (granule() > 1) line("     ph = (ph + 1) % G;  /* a coarse count goes up when the phase comes back to 0 */");
     for (std::size_t r = 0; r < n(); ++r) {
       // An age stops at the one constant it is compared with in that step
       // (entry_age: the waitTime, only for the step's lead; prog_age: the
@@ -642,8 +711,19 @@ class Writer {
         int wait = st.lead == r ? st.wait : 0;
         int abort = m_.rules.age_cap(sp_.steps[s]);
         std::string body;
-        if (wait > 0) body += fmt::format("if :: entry_age[{0}] < {1} -> entry_age[{0}]++ :: else -> skip fi; ", r, wait);
-        body += fmt::format("if :: prog_age[{0}] < {1} -> prog_age[{0}]++ :: else -> skip fi", r, abort);
+        if (wait > 0 && st.coarse_wait) {
+          body += fmt::format("if :: ph == 0 && entry_age[{0}] < {1} -> entry_age[{0}]++ :: else -> skip fi; ", r,
+                              coarse_cap(wait));
+        } else if (wait > 0) {
+          body += fmt::format("if :: entry_age[{0}] < {1} -> entry_age[{0}]++ :: else -> skip fi; ", r, wait);
+        }
+        if (st.coarse_prog && saturate() > 0) {
+          body += fmt::format("if :: prog_age[{0}] < {1} -> prog_age[{0}]++ :: else -> skip fi", r, saturate());
+        } else if (st.coarse_prog) {
+          body += fmt::format("if :: ph == 0 && prog_age[{0}] < {1} -> prog_age[{0}]++ :: else -> skip fi", r, coarse_cap(abort));
+        } else {
+          body += fmt::format("if :: prog_age[{0}] < {1} -> prog_age[{0}]++ :: else -> skip fi", r, abort);
+        }
         line(fmt::format("        :: step[{}] == {} -> {}", r, s, body));
       }
       line("        :: else -> skip");
@@ -706,8 +786,15 @@ class Writer {
       // decide, in a step without abortTime, is stuck as much as a follower.
       for (std::size_t s = 0; s < m_.steps.size(); ++s) {
         int bound = m_.rules.stuck_bound(sp_.steps[s]);
-        late += fmt::format("{}(phase[{}] == RUN && step[{}] == {} && prog_age[{}] > {})", late.empty() ? "" : " || ", r, r,
-                            s, r, bound);
+        std::string over = fmt::format("prog_age[{}] > {}", r, bound);
+        if (m_.steps[s].coarse_prog) {
+          // With an abortTime the exact age stops at it, so the exact flag is
+          // false for ever (the timer fires at exactly abortTime); without
+          // one the flag is raised whenever the exact age may be past CAP - 1.
+          if (m_.steps[s].abort > 0) continue;
+          over = age_ge("prog_age", r, bound + 1, true, false);
+        }
+        late += fmt::format("{}(phase[{}] == RUN && step[{}] == {} && {})", late.empty() ? "" : " || ", r, r, s, over);
       }
     }
     auto wrap = [](const std::string& e) { return e.empty() ? std::string("false") : "(" + e + ")"; };

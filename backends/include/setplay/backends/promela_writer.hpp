@@ -25,6 +25,21 @@ struct PromelaOptions {
   // shrinks the state space and coarsens time. waitTime, abortTime and H are
   // rounded up to ticks; a message still takes one tick, a copy one tick.
   int tick = 1;
+  // The interval clock (docs/verification.md, "The interval clock"): an age
+  // whose largest compared constant in its step is above `interval_above`
+  // ticks counts in units of `interval` ticks (G) against a shared phase
+  // 0..G-1, and every comparison with it may go either way while the exact
+  // age is not determined by the count and the phase. An over-approximation
+  // of the exact model: a proof holds for it, a violation must be replayed.
+  // 1: off (every age exact).
+  int interval = 1;
+  int interval_above = 40;
+  // The saturating clock (docs/verification.md): when > 0, an age of a step
+  // with an abortTime, compared with more than `saturate_at` ticks, counts
+  // exactly up to saturate_at and then only says "at least saturate_at": a
+  // timer past it may fire in any later tick, or never. Coarser than the
+  // interval clock (which it overrides), and also sound. 0: off.
+  int saturate_at = 0;
   // "line:col" of a range, for the comments; empty: byte offsets.
   std::function<std::string(SourceRange)> where;
 };
