@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""bench_verify.py TOOL [--loss drop]: states and seconds of `setplaytool verify`
+"""bench_verify.py TOOL [--loss drop] [--only STEPSxROLES,...]: states and seconds of `setplaytool verify`
 as a setplay grows: a chain of 5, 10, 20, 40 steps (2 roles, the lead alternating),
 and 2, 4, 8 roles (a 3-step chain). Prints a Markdown table (docs/performance.md).
 """
@@ -37,7 +37,13 @@ def measure(tool, text, loss):
         r = subprocess.run([tool, "verify", "--loss", loss, "--format", "json", "--time-limit", "60", str(path)],
                            capture_output=True, text=True)
         wall = time.monotonic() - start
-        props = json.loads(r.stdout)["setplays"][0]["properties"]
+        try:
+            props = json.loads(r.stdout)["setplays"][0]["properties"]
+        except (json.JSONDecodeError, KeyError, IndexError):
+            return None, f"verify exited {r.returncode}: {r.stderr.strip()[:80]}"
+        if any(p["status"] == "failed" for p in props):
+            reason = next(p.get("reason", "") for p in props if p["status"] == "failed")
+            return None, f"{wall:.0f} s, {reason.strip().splitlines()[0][:80] if reason.strip() else 'failed'}"
         return props, wall
 
 
@@ -46,8 +52,15 @@ def main():
     loss = sys.argv[sys.argv.index("--loss") + 1] if "--loss" in sys.argv else "drop"
     print(f"| setplay | loss | termination states | most states | pan seconds (all) | wall seconds | statuses |")
     print("|---|---|---|---|---|---|---|")
-    for steps, roles in [(5, 2), (10, 2), (20, 2), (40, 2), (3, 2), (3, 4), (3, 8)]:
+    rows = [(5, 2), (10, 2), (20, 2), (40, 2), (3, 2), (3, 4), (3, 8)]
+    if "--only" in sys.argv:
+        only = sys.argv[sys.argv.index("--only") + 1].split(",")
+        rows = [(s, r) for s, r in rows if f"{s}x{r}" in only]
+    for steps, roles in rows:
         props, wall = measure(tool, chain(steps, roles), loss)
+        if props is None:
+            print(f"| {steps} steps, {roles} roles | {loss} | ({wall}) | | | | failed |")
+            continue
         term = next(p for p in props if p["name"] == "termination")
         most = max(p["states"] for p in props)
         pan = sum(p["milliseconds"] for p in props) / 1000

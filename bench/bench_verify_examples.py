@@ -3,7 +3,8 @@
 and --loss drop; a Markdown table (docs/verification.md, "Results") of each
 setplay's properties, states (the largest of its pan runs), pan seconds,
 memory and the wall time of the whole verify run (which includes compiling
-pan.c once)."""
+pan.c once, and with the interval clock the replay of each violation).
+The clock column: exact (tick 1), or the interval clock with its G."""
 import json
 import pathlib
 import subprocess
@@ -15,7 +16,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 def main():
     tool = sys.argv[1]
-    print("| example | setplay | loss | tick | termination | bounded_leaving | no_split | directive_safety | liveness | states (max) | pan s (sum) | MB (max) | wall s |")
+    print("| example | setplay | loss | clock | termination | bounded_leaving | no_split | directive_safety | liveness | states (max) | pan s (sum) | MB (max) | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for example in sorted((ROOT / "examples").glob("*.setplay")):
         for loss in ("none", "drop"):
@@ -36,7 +37,9 @@ def main():
                 states = max(p["states"] for p in sp["properties"])
                 secs = sum(p["milliseconds"] for p in sp["properties"]) / 1000
                 mb = max(p["memory_mb"] for p in sp["properties"])
-                print(f"| {example.name} | {sp['setplay']} | {loss} | {sp['tick']} | {' | '.join(cells)} | {states:,} | {secs:.2f} | {mb} | {wall / n:.1f} |")
+                clock = (f"tick {sp['tick']}" if sp["tick"] != 1 else
+                         f"interval G={sp['interval']}" if sp.get("interval", 1) > 1 else "exact")
+                print(f"| {example.name} | {sp['setplay']} | {loss} | {clock} | {' | '.join(cells)} | {states:,} | {secs:.2f} | {mb} | {wall / n:.1f} |")
                 sys.stdout.flush()
 
 

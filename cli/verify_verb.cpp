@@ -2,7 +2,9 @@
 // pan run per property (docs/verification.md). Each property is proved,
 // violated (with the trail as a message trace) or not finished within the
 // bounds; nothing is called proved that pan did not search to the end.
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 
@@ -79,6 +81,9 @@ struct Outcome {
   std::vector<TraceEvent> trail;
   bool warning = false;  // a violation that is the paper's trade-off
   std::string spin_output;  // `spin -t` of a violation, for the trail file
+  // an over-approximation's pan keeps searching after an error: every
+  // violation it found, in order (the first one the engine replays is kept)
+  std::vector<std::string> spin_outputs;
   std::string trail_file;   // where its trail was written
 };
 
@@ -120,16 +125,25 @@ Variant build_variant(const std::string& root, const std::string& name, const st
   return v;
 }
 
+// How many violations an over-approximation's pan collects (each with its
+// trail) before it stops: a run of the abstraction only is often found
+// first, and one of the others may replay.
+constexpr int kAbstractErrors = 8;
+
 Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, const VerifyOptions& o,
-              const PromelaLayout& layout, const std::function<std::string(long, long)>& where) {
+              const PromelaLayout& layout, const std::function<std::string(long, long)>& where, bool abstract) {
   Outcome out;
   out.property = &p;
   if (!v.error.empty()) {
     out.reason = v.error;
     return out;
   }
-  ProcessResult run = run_process({v.dir + "/pan", "-a", "-n", "-w18", "-N", p.name, fmt::format("-m{}", o.depth)}, v.dir,
-                                  o.time_limit);
+  std::vector<std::string> pan{v.dir + "/pan", "-a", "-n", "-w18", "-N", p.name, fmt::format("-m{}", o.depth)};
+  if (abstract) {
+    pan.push_back("-e");
+    pan.push_back(fmt::format("-c{}", kAbstractErrors));
+  }
+  ProcessResult run = run_process(pan, v.dir, o.time_limit);
   out.pan = parse_pan(run.output);
   if (run.timed_out) {
     out.status = Status::unfinished;
@@ -148,12 +162,24 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
   if (out.pan.errors > 0) {
     out.status = Status::violated;
     out.warning = std::string_view(p.name) == "no_split";
-    ProcessResult replay = run_process({"spin", "-t", "-T", fmt::format("-DLOSS={}", loss), "model.pml"}, v.dir,
-                                       o.time_limit);
-    out.trail = parse_trail(replay.output, layout, where);
-    out.spin_output = std::move(replay.output);
     std::error_code ignored;
-    std::filesystem::remove(v.dir + "/model.pml.trail", ignored);
+    if (abstract) {
+      // -e writes model.pml1.trail, model.pml2.trail, ...
+      for (long k = 1; k <= std::min<long>(out.pan.errors, kAbstractErrors); ++k) {
+        ProcessResult replay = run_process({"spin", fmt::format("-t{}", k), "-T", fmt::format("-DLOSS={}", loss), "model.pml"},
+                                           v.dir, o.time_limit);
+        out.spin_outputs.push_back(std::move(replay.output));
+        std::filesystem::remove(fmt::format("{}/model.pml{}.trail", v.dir, k), ignored);
+      }
+      if (out.spin_outputs.empty()) out.spin_outputs.emplace_back();
+      out.spin_output = out.spin_outputs.front();
+    } else {
+      ProcessResult replay = run_process({"spin", "-t", "-T", fmt::format("-DLOSS={}", loss), "model.pml"}, v.dir,
+                                         o.time_limit);
+      out.spin_output = std::move(replay.output);
+      std::filesystem::remove(v.dir + "/model.pml.trail", ignored);
+    }
+    out.trail = parse_trail(out.spin_output, layout, where);
     return out;
   }
   if (out.pan.depth_limited) {
@@ -171,26 +197,38 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
 // Replays a violation of the interval clock's model in the engine
 // (`simulate --replay`, run as a child of this very program); "" when the
 // engine fails the same way, else why it is not confirmed.
-std::string confirm(const Variant& v, const Outcome& out, const TrailMeta& meta, const PromelaLayout& layout,
-                    const std::string& setplay, const VerifyOptions& o) {
+std::string confirm(const Variant& v, Outcome& out, const TrailMeta& meta, const PromelaLayout& layout,
+                    const std::string& setplay, const VerifyOptions& o,
+                    const std::function<std::string(long, long)>& where) {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
   if (error || meta.playbook.empty() || meta.playbook == "-") {
-    return "found by the interval clock; not replayed in the engine (no playbook file to replay it on)";
+    return "found by an over-approximation; not replayed in the engine (no playbook file to replay it on)";
   }
   const std::string path = v.dir + "/" + trail_file_name(setplay, out.property->name);
-  if (!write_file_atomically(path, to_text(trail_document(out.spin_output, meta, layout))).has_value()) {
+  std::string first_why;
+  for (const std::string& spin_output : out.spin_outputs) {
+    if (write_file_atomically(path, to_text(trail_document(spin_output, meta, layout))).has_value()) {
+      return "found by an over-approximation; its trail could not be written for the replay";
+    }
     ProcessResult replay = run_process({self.string(), "simulate", std::filesystem::absolute(meta.playbook).string(),
                                         "--setplay", setplay, "--replay", path},
                                        v.dir, o.time_limit);
-    if (replay.exit_code == 0) return {};
-    // the replay's last line says where the engine and the model part
-    std::string why = replay.output;
-    while (!why.empty() && why.back() == '\n') why.pop_back();
-    why = why.substr(why.rfind('\n') == std::string::npos ? 0 : why.rfind('\n') + 1);
-    return "found by the interval clock, but the engine does not replay it (a run of the abstraction only): " + why;
+    if (replay.exit_code == 0) {
+      out.spin_output = spin_output;
+      out.trail = parse_trail(spin_output, layout, where);
+      return {};
+    }
+    if (first_why.empty()) {
+      // the replay's last line says where the engine and the model part
+      std::string why = replay.output;
+      while (!why.empty() && why.back() == '\n') why.pop_back();
+      first_why = why.substr(why.rfind('\n') == std::string::npos ? 0 : why.rfind('\n') + 1);
+    }
   }
-  return "found by the interval clock; its trail could not be written for the replay";
+  return fmt::format("found by an over-approximation, but the engine replays none of its {} trail{} (runs of the "
+                     "abstraction only); the first: {}",
+                     out.spin_outputs.size(), out.spin_outputs.size() == 1 ? "" : "s", first_why);
 }
 
 const char* status_name(const Outcome& o) {
@@ -441,13 +479,14 @@ int run_verify(int argc, char** argv) {
     // the run (the model's `uncoop` flag), so it needs no build of its own.
     Variant world = build_variant(root, "world", model, loss, o);
     for (const PromelaProperty& p : promela_properties()) {
-      Outcome out = check(world, p, loss, popts.tick, o, layout, where);
+      const bool abstract = popts.interval > 1 || popts.saturate_at > 0;
+      Outcome out = check(world, p, loss, popts.tick, o, layout, where, abstract);
       TrailMeta meta{result.file, entry.setplay.name, p.name, o.loss, p.cooperative,
                      popts.tick, layout.repeat, o.handover};
       // The interval clock over-approximates: a violation counts only when
       // the engine replays its trail.
-      if (out.status == Status::violated && (popts.interval > 1 || popts.saturate_at > 0)) {
-        out.reason = confirm(world, out, meta, layout, entry.setplay.name, o);
+      if (out.status == Status::violated && abstract) {
+        out.reason = confirm(world, out, meta, layout, entry.setplay.name, o, where);
         if (!out.reason.empty()) out.status = Status::unconfirmed;
       }
       if ((out.status == Status::violated || out.status == Status::unconfirmed) && !o.trail_dir.empty()) {

@@ -549,7 +549,15 @@ class Writer {
     line("     /* §1.1: every message heard since the last cycle, in order */");
     // d_step: what is deterministic runs as one transition of pan (the
     // world's and the channel's choices stay outside).
-    line(fmt::format("     d_step {{ do :: inbox[{0}]?a,b -> hear({0}, a, b) :: empty(inbox[{0}]) -> break od;", me));
+    // SPIN refuses a d_step it finds too long ("d_step sequence too long"),
+    // and hear() inlines every step's take, enter and leave: a chain of 40
+    // steps is over its limit (36 is not). A large setplay drains its channel
+    // in an atomic sequence instead: the same runs, one pan transition per
+    // statement.
+    std::size_t transitions = 0;
+    for (const StepInfo& st : m_.steps) transitions += st.trans.size();
+    line(fmt::format("     {} {{ do :: inbox[{}]?a,b -> hear({}, a, b) :: empty(inbox[{}]) -> break od;",
+                     transitions <= 32 ? "d_step" : "atomic", me, me, me));
     line("     a = 0; b = 0 };");
     line("     /* §6.1: at most one protocol event */");
     line("     if");

@@ -13,4 +13,6 @@ add_test(NAME verify/faults
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.py faults $<TARGET_FILE:setplaytool>)
 add_test(NAME verify/cli
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.py cli $<TARGET_FILE:setplaytool>)
-set_tests_properties(verify/models verify/faults verify/cli PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME verify/abstractions
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.py abstractions $<TARGET_FILE:setplaytool>)
+set_tests_properties(verify/models verify/faults verify/cli verify/abstractions PROPERTIES SKIP_RETURN_CODE 77)

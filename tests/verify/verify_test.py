@@ -9,6 +9,11 @@ faults TOOL: each playbook here is verified under its loss and gives the
     outcome per property written below (with the reason); the trail of every
     violation (--trail-dir) replays in the engine (`simulate --replay`) with
     the same failure.
+abstractions TOOL: the interval clock and the saturating clock are sound:
+    on every fault playbook (and Fig. 10 under drop) they never prove a
+    property the exact model violates, never report as violated one it
+    proves (a violation they find is replayed in the engine, else "not
+    confirmed"), and every violation they report replays.
 cli TOOL: usage errors, the report formats, and a verify killed by a signal
     leaves no temporary directory.
 Exits 77 (skipped) when spin or cc is missing.
@@ -195,6 +200,36 @@ def replay_refuses_other_versions(tool, work):
     return []
 
 
+# The abstractions at their coarsest useful settings, so they differ from the exact model.
+ABSTRACTIONS = [["--interval", "3", "--interval-above", "2"], ["--saturate", "1"]]
+
+
+def abstractions(tool):
+    failures = []
+    with tempfile.TemporaryDirectory() as work:
+        for path, loss, expected in fault_cases():
+            for clock in ABSTRACTIONS:
+                trails = pathlib.Path(work) / f"{path.stem}{clock[0]}"
+                r = run([tool, "verify", "--loss", loss, *clock, "--format", "json", "--time-limit", "900",
+                         "--trail-dir", trails, path])
+                if r.returncode not in (0, 1):
+                    failures.append(f"{path.name} {' '.join(clock)}: verify exited {r.returncode}:\n{r.stderr}")
+                    continue
+                (setplay,) = json.loads(r.stdout)["setplays"]
+                if setplay["interval"] == 1 and clock[0] == "--interval":
+                    failures.append(f"{path.name}: --interval 3 gave the exact clock")
+                got = {p["name"]: p for p in setplay["properties"]}
+                for prop in PROPERTIES:
+                    exact = expected.get(prop, "proved")
+                    status = got[prop]["status"]
+                    allowed = {"violated", "not_confirmed"} if exact == "violated" else {"proved", "not_confirmed", "not_finished"}
+                    print(f"{path.name} {' '.join(clock)}: {prop} {status} (exact: {exact})")
+                    if status not in allowed:
+                        failures.append(f"{path.name} {' '.join(clock)}: {prop} is {status}, but the exact model says {exact}")
+                failures += replay(tool, path, got)
+    return failures
+
+
 def no_false_proved(tool):
     """cornerNearPost with a perfect channel splits only when the engine is
     called every cycle: the second copy of `1 2` delays the old lead's `-1 -1`
@@ -281,6 +316,8 @@ def main():
         failures = models(tool, sys.argv[3], int(sys.argv[4]), "--update" in sys.argv)
     elif mode == "faults":
         failures = faults(tool)
+    elif mode == "abstractions":
+        failures = abstractions(tool)
     else:
         failures = cli(tool)
     for f in failures:
