@@ -2,10 +2,15 @@
 // every setplay of COUNT generated playbooks (the round-trip generator's) as
 // DIR/gen-SEED-I.pml, for verify_test.py to hand to `spin -a`. Each model is
 // written twice from the same IR and must come out byte for byte the same.
+// Every third seed is also written with the interval clock (gen-SEED-I-interval.pml)
+// and with the saturating clock (gen-SEED-I-saturate.pml), the verify
+// abstractions, at settings that make every age coarse.
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -28,11 +33,23 @@ int main(int argc, char** argv) {
         std::cerr << "seed " << seed << ": the model is not deterministic\n";
         return 1;
       }
-      std::ofstream out(fmt::format("{}/gen-{}-{}.pml", dir, seed, i), std::ios::binary);
-      out << model;
-      if (!out) {
-        std::cerr << "setplay_promela_models: cannot write to " << dir << '\n';
-        return 1;
+      std::vector<std::pair<std::string, std::string>> files{{"", model}};
+      if (seed % 3 == 0) {
+        setplay::PromelaOptions interval;
+        interval.interval = 3;
+        interval.interval_above = 0;
+        files.emplace_back("-interval", setplay::write_promela(playbook.setplays[i], interval));
+        setplay::PromelaOptions saturate;
+        saturate.saturate_at = 1;
+        files.emplace_back("-saturate", setplay::write_promela(playbook.setplays[i], saturate));
+      }
+      for (const auto& [suffix, text] : files) {
+        std::ofstream out(fmt::format("{}/gen-{}-{}{}.pml", dir, seed, i, suffix), std::ios::binary);
+        out << text;
+        if (!out) {
+          std::cerr << "setplay_promela_models: cannot write to " << dir << '\n';
+          return 1;
+        }
       }
     }
   }
