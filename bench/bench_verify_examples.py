@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""bench_verify_examples.py TOOL: `verify` of every example under --loss none
+"""bench_verify_examples.py TOOL [EXAMPLE.setplay...]: `verify` of every example under --loss none
 and --loss drop; a Markdown table (docs/verification.md, "Results") of each
 setplay's properties, states (the largest of its pan runs), pan seconds,
 memory and the wall time of the whole verify run (which includes compiling
@@ -18,7 +18,10 @@ def main():
     tool = sys.argv[1]
     print("| example | setplay | loss | clock | termination | bounded_leaving | no_split | directive_safety | liveness | states (max) | pan s (sum) | MB (max) | wall s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    chosen = sys.argv[2:]
     for example in sorted((ROOT / "examples").glob("*.setplay")):
+        if chosen and example.name not in chosen:
+            continue
         for loss in ("none", "drop"):
             start = time.monotonic()
             r = subprocess.run([tool, "verify", "--loss", loss, "--format", "json", str(example)],

@@ -145,7 +145,17 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
   }
   ProcessResult run = run_process(pan, v.dir, o.time_limit);
   out.pan = parse_pan(run.output);
-  if (run.timed_out) {
+  // An over-approximation's pan stopped by the limit while collecting
+  // violations keeps the trails it wrote: they are still to be replayed.
+  long found = 0;
+  if (abstract) {
+    while (found < kAbstractErrors && std::filesystem::exists(fmt::format("{}/model.pml{}.trail", v.dir, found + 1))) ++found;
+  }
+  if ((run.timed_out || out.pan.memory_limited) && found > 0) {
+    out.pan.errors = found;
+    out.pan.finished = true;
+    out.pan.memory_limited = false;
+  } else if (run.timed_out) {
     out.status = Status::unfinished;
     out.reason = fmt::format("time limit of {} s", o.time_limit);
     return out;
@@ -165,7 +175,7 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
     std::error_code ignored;
     if (abstract) {
       // -e writes model.pml1.trail, model.pml2.trail, ...
-      for (long k = 1; k <= std::min<long>(out.pan.errors, kAbstractErrors); ++k) {
+      for (long k = 1; k <= std::min<long>(std::max(out.pan.errors, found), kAbstractErrors); ++k) {
         ProcessResult replay = run_process({"spin", fmt::format("-t{}", k), "-T", fmt::format("-DLOSS={}", loss), "model.pml"},
                                            v.dir, o.time_limit);
         out.spin_outputs.push_back(std::move(replay.output));
