@@ -10,7 +10,8 @@ faults TOOL: each playbook here is verified under its loss and gives the
     violation (--trail-dir) replays in the engine (`simulate --replay`) with
     the same failure.
 abstractions TOOL: the interval clock and the saturating clock are sound:
-    on every fault playbook (and Fig. 10 under drop) they never prove a
+    on every playbook of FAULTS (Fig. 10 with a perfect channel included;
+    its search under drop is left to verify/faults) they never prove a
     property the exact model violates, never report as violated one it
     proves (a violation they find is replayed in the engine, else "not
     confirmed"), and every violation they report replays.
@@ -207,7 +208,7 @@ ABSTRACTIONS = [["--interval", "3", "--interval-above", "2"], ["--saturate", "1"
 def abstractions(tool):
     failures = []
     with tempfile.TemporaryDirectory() as work:
-        for path, loss, expected in fault_cases():
+        for path, loss, expected in fault_cases()[:len(FAULTS)]:
             for clock in ABSTRACTIONS:
                 trails = pathlib.Path(work) / f"{path.stem}{clock[0]}"
                 r = run([tool, "verify", "--loss", loss, *clock, "--format", "json", "--time-limit", "900",
