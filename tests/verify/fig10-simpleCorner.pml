@@ -276,6 +276,9 @@ inline robot2_shooter() {
 /* The clock: delivers what was said this cycle (with the channel's loss), then one tick. */
 inline clock() {
      if :: said[0] ->
+        if :: phase[1] == FIN || phase[1] == ABT || (phase[1] == RUN && sa[0] == START) || (LOSS < 3 && phase[1] == IDLE && sa[0] != START) ->
+           inbox[1]!sa[0],sb[0]; printf("@m %d 0 1 %d %d 0\n", cycle, sa[0], sb[0])  /* ignored whatever its fate */
+        :: else ->
         if
         :: inbox[1]!sa[0],sb[0]; printf("@m %d 0 1 %d %d 0\n", cycle, sa[0], sb[0])
         :: LOSS >= 1 -> uncoop = 1; printf("@m %d 0 1 %d %d 1\n", cycle, sa[0], sb[0])  /* lost */
@@ -283,7 +286,11 @@ inline clock() {
 #if LOSS == 3
         :: !nlate[1] -> uncoop = 1; na[1] = sa[0]; nb[1] = sb[0]; nlate[1] = 1; printf("@m %d 0 1 %d %d 3\n", cycle, sa[0], sb[0])  /* delayed */
 #endif
+        fi
         fi;
+        if :: phase[2] == FIN || phase[2] == ABT || (phase[2] == RUN && sa[0] == START) || (LOSS < 3 && phase[2] == IDLE && sa[0] != START) ->
+           inbox[2]!sa[0],sb[0]; printf("@m %d 0 2 %d %d 0\n", cycle, sa[0], sb[0])  /* ignored whatever its fate */
+        :: else ->
         if
         :: inbox[2]!sa[0],sb[0]; printf("@m %d 0 2 %d %d 0\n", cycle, sa[0], sb[0])
         :: LOSS >= 1 -> uncoop = 1; printf("@m %d 0 2 %d %d 1\n", cycle, sa[0], sb[0])  /* lost */
@@ -291,11 +298,15 @@ inline clock() {
 #if LOSS == 3
         :: !nlate[2] -> uncoop = 1; na[2] = sa[0]; nb[2] = sb[0]; nlate[2] = 1; printf("@m %d 0 2 %d %d 3\n", cycle, sa[0], sb[0])  /* delayed */
 #endif
+        fi
         fi;
         said[0] = 0; sa[0] = 0; sb[0] = 0
      :: else -> skip
      fi;
      if :: said[1] ->
+        if :: phase[0] == FIN || phase[0] == ABT || (phase[0] == RUN && sa[1] == START) || (LOSS < 3 && phase[0] == IDLE && sa[1] != START) ->
+           inbox[0]!sa[1],sb[1]; printf("@m %d 1 0 %d %d 0\n", cycle, sa[1], sb[1])  /* ignored whatever its fate */
+        :: else ->
         if
         :: inbox[0]!sa[1],sb[1]; printf("@m %d 1 0 %d %d 0\n", cycle, sa[1], sb[1])
         :: LOSS >= 1 -> uncoop = 1; printf("@m %d 1 0 %d %d 1\n", cycle, sa[1], sb[1])  /* lost */
@@ -303,7 +314,11 @@ inline clock() {
 #if LOSS == 3
         :: !nlate[0] -> uncoop = 1; na[0] = sa[1]; nb[0] = sb[1]; nlate[0] = 1; printf("@m %d 1 0 %d %d 3\n", cycle, sa[1], sb[1])  /* delayed */
 #endif
+        fi
         fi;
+        if :: phase[2] == FIN || phase[2] == ABT || (phase[2] == RUN && sa[1] == START) || (LOSS < 3 && phase[2] == IDLE && sa[1] != START) ->
+           inbox[2]!sa[1],sb[1]; printf("@m %d 1 2 %d %d 0\n", cycle, sa[1], sb[1])  /* ignored whatever its fate */
+        :: else ->
         if
         :: inbox[2]!sa[1],sb[1]; printf("@m %d 1 2 %d %d 0\n", cycle, sa[1], sb[1])
         :: LOSS >= 1 -> uncoop = 1; printf("@m %d 1 2 %d %d 1\n", cycle, sa[1], sb[1])  /* lost */
@@ -311,11 +326,15 @@ inline clock() {
 #if LOSS == 3
         :: !nlate[2] -> uncoop = 1; na[2] = sa[1]; nb[2] = sb[1]; nlate[2] = 1; printf("@m %d 1 2 %d %d 3\n", cycle, sa[1], sb[1])  /* delayed */
 #endif
+        fi
         fi;
         said[1] = 0; sa[1] = 0; sb[1] = 0
      :: else -> skip
      fi;
      if :: said[2] ->
+        if :: phase[0] == FIN || phase[0] == ABT || (phase[0] == RUN && sa[2] == START) || (LOSS < 3 && phase[0] == IDLE && sa[2] != START) ->
+           inbox[0]!sa[2],sb[2]; printf("@m %d 2 0 %d %d 0\n", cycle, sa[2], sb[2])  /* ignored whatever its fate */
+        :: else ->
         if
         :: inbox[0]!sa[2],sb[2]; printf("@m %d 2 0 %d %d 0\n", cycle, sa[2], sb[2])
         :: LOSS >= 1 -> uncoop = 1; printf("@m %d 2 0 %d %d 1\n", cycle, sa[2], sb[2])  /* lost */
@@ -323,7 +342,11 @@ inline clock() {
 #if LOSS == 3
         :: !nlate[0] -> uncoop = 1; na[0] = sa[2]; nb[0] = sb[2]; nlate[0] = 1; printf("@m %d 2 0 %d %d 3\n", cycle, sa[2], sb[2])  /* delayed */
 #endif
+        fi
         fi;
+        if :: phase[1] == FIN || phase[1] == ABT || (phase[1] == RUN && sa[2] == START) || (LOSS < 3 && phase[1] == IDLE && sa[2] != START) ->
+           inbox[1]!sa[2],sb[2]; printf("@m %d 2 1 %d %d 0\n", cycle, sa[2], sb[2])  /* ignored whatever its fate */
+        :: else ->
         if
         :: inbox[1]!sa[2],sb[2]; printf("@m %d 2 1 %d %d 0\n", cycle, sa[2], sb[2])
         :: LOSS >= 1 -> uncoop = 1; printf("@m %d 2 1 %d %d 1\n", cycle, sa[2], sb[2])  /* lost */
@@ -331,6 +354,7 @@ inline clock() {
 #if LOSS == 3
         :: !nlate[1] -> uncoop = 1; na[1] = sa[2]; nb[1] = sb[2]; nlate[1] = 1; printf("@m %d 2 1 %d %d 3\n", cycle, sa[2], sb[2])  /* delayed */
 #endif
+        fi
         fi;
         said[2] = 0; sa[2] = 0; sb[2] = 0
      :: else -> skip
