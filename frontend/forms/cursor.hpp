@@ -39,8 +39,11 @@
 //   kick_type()                    the value of the current key
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -80,6 +83,19 @@ template <typename C>
 std::optional<ir::CompareOp> compare_op_word(C& c, std::string_view text, Location at) {
   return closed_word(c, text, at, ir::parse_compare_op, ir::suggest_compare_op,
                      [](Location l, std::string_view t) { return diag::unknown_comparison(l, t); });
+}
+
+// The item reader of a list: reads one item with `read` (a construct reader
+// such as `read_step<C>`, or a cursor member such as `&C::action`), appends
+// it to `to` when it was read, and says whether it was.
+template <typename T, typename Read>
+auto append_read(std::vector<T>& to, Read read) {
+  return [&to, read](auto& item) {
+    auto value = std::invoke(read, item);
+    const bool was_read = value.has_value();
+    if (was_read) to.push_back(std::move(*value));
+    return was_read;
+  };
 }
 
 }  // namespace setplay::forms

@@ -27,11 +27,8 @@ std::optional<ir::Action> read_action(C& c) {
   if (h == "seq") {
     ir::ActSeq seq;
     bool ok = true;
-    auto range = c.items(Kind::action, [&](C& item) {
-      auto a = read_action(item);
-      ok = ok && a.has_value();
-      if (a) seq.actions.push_back(std::move(*a));
-    });
+    auto append = append_read(seq.actions, read_action<C>);
+    auto range = c.items(Kind::action, [&](C& item) { ok = append(item) && ok; });
     if (!range) return std::nullopt;
     act.range = *range;
     if (ok && seq.actions.empty()) {

@@ -31,10 +31,9 @@ std::optional<ir::Condition> read_condition(C& c) {
     std::vector<ir::Condition> operands;
     bool ok = true;
     std::size_t count = 0;
+    auto append = append_read(operands, read_condition<C>);
     auto range = c.items(Kind::condition, [&](C& item) {
-      auto operand = read_condition(item);
-      ok = ok && operand.has_value();
-      if (operand) operands.push_back(std::move(*operand));
+      ok = append(item) && ok;
       ++count;
     });
     if (!range) return std::nullopt;

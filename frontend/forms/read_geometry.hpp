@@ -108,12 +108,12 @@ std::optional<ir::Region> read_region(C& c) {
   bool ok = true;
   while (args.next()) {
     std::size_t count = 0;
+    auto append = append_read(points, read_point<C>);
     auto at = args.point_list(want, [&](C& item) {
-      auto p = read_point(item);
-      if (p) points.push_back(std::move(*p));
-      ok = ok && p.has_value();
       ++count;
-      return p.has_value();
+      const bool read = append(item);
+      ok = ok && read;
+      return read;
     });
     if (!at) {
       ok = false;

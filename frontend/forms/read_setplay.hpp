@@ -80,11 +80,7 @@ std::optional<ir::Setplay> read_setplay(C& c) {
         if (auto text = args.free_text()) sp.comment = std::move(*text);
         break;
       case 5:
-        args.list(Kind::parameter, false, bare, list_range, [&](C& item) {
-          auto p = read_parameter(item);
-          if (p) sp.parameters.push_back(std::move(*p));
-          return p.has_value();
-        });
+        args.list(Kind::parameter, false, bare, list_range, append_read(sp.parameters, read_parameter<C>));
         break;
       case 6:
         if (auto players = args.player_list(true)) sp.players = std::move(*players);
@@ -93,11 +89,7 @@ std::optional<ir::Setplay> read_setplay(C& c) {
         sp.abort_condition = args.condition();
         break;
       default:
-        args.steps([&](C& item) {
-          auto s = read_step(item);
-          if (s) sp.steps.push_back(std::move(*s));
-          return s.has_value();
-        });
+        args.steps(append_read(sp.steps, read_step<C>));
     }
   }
   args.finish();

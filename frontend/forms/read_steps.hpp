@@ -26,11 +26,9 @@ std::optional<ir::Directive> read_directive(C& c) {
       ok = ok && players.has_value();
       if (players) d.players = std::move(*players);
     } else {
-      ok = args.list(Kind::action, false, d.actions.bare_single, d.actions.range, [&](C& item) {
-             auto a = item.action();
-             if (a) d.actions.items.push_back(std::move(*a));
-             return a.has_value();
-           }) && ok;
+      ok = args.list(Kind::action, false, d.actions.bare_single, d.actions.range,
+                     append_read(d.actions.items, &C::action)) &&
+           ok;
     }
   }
   bool complete = args.finish();
@@ -64,11 +62,9 @@ std::optional<ir::Transition> read_transition(C& c) {
       ok = ok && cond.has_value();
     } else {
       ir::DirectiveList list;
-      ok = args.list(Kind::directive, true, list.bare_single, list.range, [&](C& item) {
-             auto d = read_directive(item);
-             if (d) list.items.push_back(std::move(*d));
-             return d.has_value();
-           }) && ok;
+      ok = args.list(Kind::directive, true, list.bare_single, list.range,
+                     append_read(list.items, read_directive<C>)) &&
+           ok;
       directives = std::move(list);
     }
   }
@@ -108,11 +104,7 @@ std::optional<ir::Step> read_step(C& c) {
         s.abort_time = args.number(true);
         break;
       case 3:
-        args.list(Kind::participation, false, bare, list_range, [&](C& item) {
-          auto p = item.participation();
-          if (p) s.participants.push_back(std::move(*p));
-          return p.has_value();
-        });
+        args.list(Kind::participation, false, bare, list_range, append_read(s.participants, &C::participation));
         break;
       case 4:
         s.condition = args.condition();
@@ -121,11 +113,7 @@ std::optional<ir::Step> read_step(C& c) {
         if (auto lead = args.player()) s.lead_player = std::move(*lead);
         break;
       default:
-        args.list(Kind::transition, true, bare, list_range, [&](C& item) {
-          auto t = read_transition(item);
-          if (t) s.transitions.push_back(std::move(*t));
-          return t.has_value();
-        });
+        args.list(Kind::transition, true, bare, list_range, append_read(s.transitions, read_transition<C>));
     }
   }
   args.finish();
