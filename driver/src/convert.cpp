@@ -94,7 +94,10 @@ ConvertResult convert(const std::vector<std::string>& paths, const ConvertOption
   ConvertResult result;
   DiagnosticEngine diagnostics(options.max_errors);
   // dot draws the playbook; its inputs are read as for any text target.
-  Inputs inputs = read_inputs(paths, sources, diagnostics, options.from, options.writer.sexpr.libsetplay);
+  ReadOptions read;
+  read.format = options.from;
+  read.libsetplay_spelling = options.writer.sexpr.libsetplay;
+  Inputs inputs = read_inputs(paths, sources, diagnostics, read);
   const std::size_t files = inputs.files.size();
   // XML's limits are checked per input, where the positions still fit.
   if (!inputs.io_failed && !diagnostics.has_errors() && options.to == Target::xml) {

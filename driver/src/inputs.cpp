@@ -25,17 +25,16 @@ bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sour
 }
 
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   std::optional<InputFormat> format, bool libsetplay_spelling) {
+                   const ReadOptions& options) {
   Inputs inputs;
   inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
     Input in;
     in.path = path;
     in.file = file;
-    in.format = format.value_or(detect_format(sources.file(file).text()));
-    ReadOptions options;
-    options.format = in.format;
-    options.libsetplay_spelling = libsetplay_spelling;
-    in.playbook = read_source(sources, file, diagnostics, options);
+    in.format = options.format.value_or(detect_format(sources.file(file).text()));
+    ReadOptions read = options;
+    read.format = in.format;
+    in.playbook = read_source(sources, file, diagnostics, read);
     inputs.files.push_back(std::move(in));
   });
   return inputs;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "setplay/driver/convert.hpp"
+#include "setplay/driver/inputs.hpp"
 #include "temp_files.hpp"
 
 using namespace setplay;
@@ -95,4 +96,41 @@ TEST_CASE("encode gives the binary form, or nothing and the reason", "[driver]")
   CHECK(none.output.empty());
   REQUIRE_FALSE(collected.diagnostics.empty());
   CHECK(collected.diagnostics.back().kind == DiagnosticKind::cannot_read);
+}
+
+TEST_CASE("read_inputs reads every input with the ReadOptions given", "[driver]") {
+  TempFiles temp;
+  std::string text = read_whole(kExample);
+  const std::string wait = ":waitTime 15";
+  REQUIRE(text.find(wait) != std::string::npos);
+  text.replace(text.find(wait), wait.size(), ":waitTime 1.5");  // the library wants digits only
+  const std::string path = temp.write("spelt.setplay", text);
+  auto unsigned_spellings = [](const driver::Inputs& inputs) {
+    std::size_t n = 0;
+    for (const driver::Input& in : inputs.files) {
+      for (const ir::Setplay& sp : in.playbook.setplays) {
+        for (const ir::SpellingNote& note : sp.spelling) n += note.kind == ir::SpellingNote::Kind::unsigned_spelling;
+      }
+    }
+    return n;
+  };
+  SourceManager sources;
+  DiagnosticEngine diagnostics;
+  ReadOptions options;
+  SECTION("the spelling scan runs only when asked for") {
+    CHECK(unsigned_spellings(driver::read_inputs({path}, sources, diagnostics, options)) == 0);
+    options.libsetplay_spelling = true;
+    driver::Inputs spelt = driver::read_inputs({path}, sources, diagnostics, options);
+    REQUIRE(spelt.files.size() == 1);
+    CHECK(spelt.files[0].format == InputFormat::sexpr);
+    CHECK(unsigned_spellings(spelt) == 1);
+    CHECK_FALSE(diagnostics.has_errors());
+  }
+  SECTION("a forced format is used instead of the detected one") {
+    options.format = InputFormat::xml;
+    driver::Inputs forced = driver::read_inputs({path}, sources, diagnostics, options);
+    REQUIRE(forced.files.size() == 1);
+    CHECK(forced.files[0].format == InputFormat::xml);
+    CHECK(diagnostics.has_errors());  // s-expressions are not XML
+  }
 }

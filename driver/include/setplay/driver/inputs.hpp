@@ -5,7 +5,6 @@
 #pragma once
 
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,11 +31,11 @@ struct Inputs {
 bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
                       const std::function<void(const std::string& path, FileId file)>& read);
 
-// Expands PATH... (see expand_paths) and reads every file; `format` forces
-// the syntax instead of detecting it from the content.
-// `libsetplay_spelling`: record what --dialect libsetplay checks (ReadOptions).
+// Expands PATH... (see expand_paths) and reads every file with `options`:
+// its `format` forces the syntax instead of detecting it from each file's
+// content; the other fields go to the reader as they are.
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   std::optional<InputFormat> format = std::nullopt, bool libsetplay_spelling = false);
+                   const ReadOptions& options = {});
 
 // The inputs' setplays as one playbook, in order (convert, encode). Comments
 // after the last setplay of one file stand before the first setplay of the
