@@ -1,6 +1,7 @@
 # Installs the CLI, the public headers (with the header-only embedded reader
 # and the generated setplay/version.hpp), the static libraries, an exported
 # CMake package (`find_package(setplay)`, `setplay::frontend`, ...,
+# `setplay::driver` (lint, fmt, convert, encode as library calls),
 # `setplay::runtime` (the engine robots link), `setplay::embedded`) and relocatable pkg-config files.
 include(CMakePackageConfigHelpers)
 
@@ -8,12 +9,12 @@ set(SETPLAY_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/setplay)
 
 install(TARGETS setplaytool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS setplay_diagnostics setplay_ir setplay_geometry setplay_frontend setplay_semantic setplay_backends
-                setplay_runtime setplay_embedded
+                setplay_driver setplay_runtime setplay_embedded
         EXPORT setplayTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(dir diagnostics ir geometry frontend semantic backends runtime)
+foreach(dir diagnostics ir geometry frontend semantic backends driver runtime)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/setplay/embedded DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/setplay)

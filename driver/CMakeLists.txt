@@ -15,7 +15,10 @@ add_library(setplay_driver STATIC
   src/sarif.cpp
   src/github.cpp)
 add_library(setplay::driver ALIAS setplay_driver)
-target_include_directories(setplay_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(setplay_driver PROPERTIES EXPORT_NAME driver OUTPUT_NAME setplay_driver)
+target_include_directories(setplay_driver PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(setplay_driver
   PUBLIC setplay::frontend setplay::semantic setplay::backends setplay::diagnostics nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt Threads::Threads)

@@ -1,7 +1,7 @@
 # Installs the build into a scratch prefix and moves it (so that nothing may
 # depend on the install path), then builds and runs the consumers against the
 # moved copy: with CMake, the project beside this file (`consumer`, a tool on
-# the library: find_package(setplay)) and robot/ (firmware on the header-only
+# the driver library, linting without the CLI: find_package(setplay)) and robot/ (firmware on the header-only
 # reader: find_package(setplay COMPONENTS embedded)) and runtime/ (an agent on
 # the engine: COMPONENTS frontend runtime); with pkg-config, the same
 # programs compiled by hand with the flags of setplay.pc and
@@ -28,7 +28,7 @@ endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${staging})
 file(RENAME ${staging} ${prefix})
 
-set(consumer_expected "setplay ${VERSION}\nsimpleCorner: 3 steps\n")
+set(consumer_expected "setplay ${VERSION}\nlint: 1 file, 0 warnings\nbroken: SP0105\nsimpleCorner: 3 steps\n")
 set(robot_expected "setplay: 3 steps\nstep 0 lead cornerP -> 1\nstep 1 lead receiver -> 2\nstep 2 lead shooter -> finish\n")
 
 run(${prefix}/bin/setplaytool --version)
