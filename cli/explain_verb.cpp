@@ -1,7 +1,9 @@
 // setplaytool explain CODE: the page of docs/rules.md for a rule, or the
 // registry entry for a reader diagnostic. `--list` lists every code.
+#include <algorithm>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -43,9 +45,15 @@ int run_explain(int argc, char** argv) {
     return code;
   }
   if (list) {
-    for (DiagnosticKind k : all_diagnostic_kinds()) {
-      const DiagnosticInfo& i = info(k);
-      std::cout << fmt::format("{}  {:<8} {}\n", i.code, name(i.default_severity), i.name);
+    // By code: the registry keeps a kind beside its relatives (SP0311 among
+    // the reading rows, before SP0309), which is not the order a reader looks
+    // a code up in.
+    std::vector<const DiagnosticInfo*> rows;
+    for (DiagnosticKind k : all_diagnostic_kinds()) rows.push_back(&info(k));
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const DiagnosticInfo* a, const DiagnosticInfo* b) { return a->code < b->code; });
+    for (const DiagnosticInfo* i : rows) {
+      std::cout << fmt::format("{}  {:<8} {}\n", i->code, name(i->default_severity), i->name);
     }
     return kOk;
   }
