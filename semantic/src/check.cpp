@@ -1,8 +1,11 @@
+#include <array>
 #include <iterator>
+#include <memory>
 #include <unordered_map>
 
 #include "context.hpp"
 #include "setplay/semantic/check.hpp"
+#include "walk.hpp"
 
 namespace setplay {
 
@@ -12,20 +15,33 @@ void check_setplay(const ir::Setplay& sp, FileId file, std::vector<Diagnostic>& 
   // its meaning would mostly repeat that.
   if (sp.has_errors) return;
   std::size_t first = found.size();
+  sema::Suppressions suppressions(sp);
+  {
+    const sema::StepIndex index(sp);
+    constexpr std::size_t kPasses = 6;
+    std::array<std::vector<Diagnostic>, kPasses> outputs;
+    std::array<sema::Context, kPasses> cx{{{file, options, outputs[0]}, {file, options, outputs[1]},
+                                          {file, options, outputs[2]}, {file, options, outputs[3]},
+                                          {file, options, outputs[4]}, {file, options, outputs[5]}}};
+    const std::array<std::unique_ptr<sema::Pass>, kPasses> passes{
+        sema::declarations_pass(cx[0], sp), sema::steps_pass(cx[1], sp, index), sema::values_pass(cx[2], sp),
+        sema::graph_pass(cx[3], sp, index), sema::participants_pass(cx[4], sp, index), sema::conditions_pass(cx[5], sp)};
+    // One traversal of the steps for every pass (see Pass in context.hpp).
+    for (std::size_t i = 0; i < sp.steps.size(); ++i) {
+      for (const auto& pass : passes) pass->step(i, sp.steps[i]);
+      suppressions.step(sp.steps[i]);
+    }
+    for (const auto& pass : passes) pass->finish();
+    for (auto& out : outputs) found.insert(found.end(), std::make_move_iterator(out.begin()), std::make_move_iterator(out.end()));
+  }
   sema::Context cx{file, options, found};
-  sema::check_declarations(cx, sp);
-  sema::check_steps(cx, sp);
-  sema::check_values(cx, sp);
-  sema::check_graph(cx, sp);
-  sema::check_participants(cx, sp);
-  sema::check_conditions(cx, sp);
   if (options.league) sema::check_league(cx, sp);
   if (options.compat_libsetplay) sema::check_compat(cx, sp);
   // Suppressions only see this setplay's diagnostics.
   std::vector<Diagnostic> own(std::make_move_iterator(found.begin() + static_cast<std::ptrdiff_t>(first)),
                               std::make_move_iterator(found.end()));
   found.resize(first);
-  sema::apply_suppressions(file, sp, own);
+  suppressions.apply(file, own);
   found.insert(found.end(), std::make_move_iterator(own.begin()), std::make_move_iterator(own.end()));
 }
 

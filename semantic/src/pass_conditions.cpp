@@ -100,16 +100,34 @@ void check(const Context& cx, const std::optional<ir::Condition>& c) {
   if (auto why = never(*c)) cx.report(diag::condition_never_holds(cx.at(c->range), *why));
 }
 
-}  // namespace
 
-void check_conditions(const Context& cx, const ir::Setplay& sp) {
-  AlwaysTrueComparisons(cx).walk(sp);
-  for (const ir::Step& step : sp.steps) {
-    check(cx, step.condition);
+// The comparisons that always hold (the walk), then the conditions that never do.
+class Conditions : public Pass {
+ public:
+  Conditions(const Context& cx, const ir::Setplay& sp) : cx_(cx), comparisons_(cx), never_{cx.file, cx.options, later_} {
+    comparisons_.walk_setplay(sp);
+  }
+  void step(std::size_t, const ir::Step& step) override {
+    comparisons_.walk_step(step);
+    check(never_, step.condition);
     for (const ir::Transition& t : step.transitions) {
-      ir::visit([&](const auto& x) { check(cx, x.condition); }, t.value);
+      ir::visit([&](const auto& x) { check(never_, x.condition); }, t.value);
     }
   }
+  void finish() override {
+    for (Diagnostic& d : later_) cx_.report(std::move(d));
+  }
+
+ private:
+  const Context& cx_;
+  AlwaysTrueComparisons comparisons_;
+  std::vector<Diagnostic> later_;
+  Context never_;
+};
+}  // namespace
+
+std::unique_ptr<Pass> conditions_pass(const Context& cx, const ir::Setplay& sp) {
+  return std::make_unique<Conditions>(cx, sp);
 }
 
 }  // namespace setplay::sema

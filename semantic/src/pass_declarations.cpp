@@ -110,43 +110,58 @@ class Resolver : public Walker {
   std::map<std::string, ParamDecl>& params_;
 };
 
+// The declarations first, then every use (the walk), then what was never used.
+class Declarations : public Pass {
+ public:
+  Declarations(const Context& cx, const ir::Setplay& sp) : cx_(cx), sp_(sp), resolver_(cx, roles_, params_) {
+    for (const ir::PlayerRef& p : sp.players.items) {
+      const auto* role = std::get_if<ir::RoleRef>(&p.value);
+      if (role == nullptr) continue;
+      if (role->bare) cx.report(diag::bare_role_in_players(cx.at(role->range), role->name)
+                                    .fix(cx.at(role->range), fmt::format("(playerRole :roleName {})", role->name)));
+      auto [it, fresh] = roles_.emplace(role->name, RoleDecl{{role->range}});
+      if (!fresh) {
+        cx.report(diag::duplicate_role(cx.at(role->range), role->name).note(cx.at(it->second.range), "first declared here"));
+      }
+    }
+    for (const ir::Parameter& p : sp.parameters) {
+      auto [it, fresh] = params_.emplace(p.name, ParamDecl{{p.name_range}, p.type});
+      if (!fresh) {
+        cx.report(diag::duplicate_parameter(cx.at(p.name_range), p.name).note(cx.at(it->second.range), "first declared here"));
+      }
+    }
+    resolver_.walk_setplay(sp);
+  }
+
+  void step(std::size_t, const ir::Step& step) override { resolver_.walk_step(step); }
+
+  void finish() override {
+    for (const auto& [name, decl] : roles_) {
+      if (!decl.used) cx_.report(diag::unused_role(cx_.at(decl.range), name));
+    }
+    for (const auto& [name, decl] : params_) {
+      if (!decl.used) cx_.report(diag::unused_parameter(cx_.at(decl.range), name));
+    }
+    if (sp_.invertible.value_or(false) && (!sp_.id || sp_.id->value == 0)) {
+      cx_.report(diag::invertible_without_id(cx_.at(sp_.id ? sp_.id->range : sp_.invertible_range)));
+    } else if (!sp_.id && cx_.options.league) {
+      // Only where messages are checked: the paper's own figures have no id.
+      cx_.report(diag::missing_setplay_id(cx_.at(sp_.name_range), sp_.name));
+    }
+  }
+
+ private:
+  const Context& cx_;
+  const ir::Setplay& sp_;
+  std::map<std::string, RoleDecl> roles_;
+  std::map<std::string, ParamDecl> params_;
+  Resolver resolver_;
+};
+
 }  // namespace
 
-void check_declarations(const Context& cx, const ir::Setplay& sp) {
-  std::map<std::string, RoleDecl> roles;
-  for (const ir::PlayerRef& p : sp.players.items) {
-    const auto* role = std::get_if<ir::RoleRef>(&p.value);
-    if (role == nullptr) continue;
-    if (role->bare) cx.report(diag::bare_role_in_players(cx.at(role->range), role->name)
-                                  .fix(cx.at(role->range), fmt::format("(playerRole :roleName {})", role->name)));
-    auto [it, fresh] = roles.emplace(role->name, RoleDecl{{role->range}});
-    if (!fresh) {
-      cx.report(diag::duplicate_role(cx.at(role->range), role->name).note(cx.at(it->second.range), "first declared here"));
-    }
-  }
-  std::map<std::string, ParamDecl> params;
-  for (const ir::Parameter& p : sp.parameters) {
-    auto [it, fresh] = params.emplace(p.name, ParamDecl{{p.name_range}, p.type});
-    if (!fresh) {
-      cx.report(diag::duplicate_parameter(cx.at(p.name_range), p.name).note(cx.at(it->second.range), "first declared here"));
-    }
-  }
-
-  Resolver(cx, roles, params).walk(sp);
-
-  for (const auto& [name, decl] : roles) {
-    if (!decl.used) cx.report(diag::unused_role(cx.at(decl.range), name));
-  }
-  for (const auto& [name, decl] : params) {
-    if (!decl.used) cx.report(diag::unused_parameter(cx.at(decl.range), name));
-  }
-
-  if (sp.invertible.value_or(false) && (!sp.id || sp.id->value == 0)) {
-    cx.report(diag::invertible_without_id(cx.at(sp.id ? sp.id->range : sp.invertible_range)));
-  } else if (!sp.id && cx.options.league) {
-    // Only where messages are checked: the paper's own figures have no id.
-    cx.report(diag::missing_setplay_id(cx.at(sp.name_range), sp.name));
-  }
+std::unique_ptr<Pass> declarations_pass(const Context& cx, const ir::Setplay& sp) {
+  return std::make_unique<Declarations>(cx, sp);
 }
 
 }  // namespace setplay::sema

@@ -2,6 +2,8 @@
 // way out, transitions shadowed by an unconditional one, empty transition
 // lists, and timing. Everything is linear in steps plus transitions.
 #include <algorithm>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <span>
 #include <vector>
@@ -135,34 +137,74 @@ void check_timing(const Context& cx, const ir::Step& step) {
   }
 }
 
-}  // namespace
+// Each step's own transitions and timing as it comes; the graph is built on
+// the way (what graph_is_sound and build do, in the same traversal) and judged
+// after the last step.
+class GraphPass : public Pass {
+ public:
+  GraphPass(const Context& cx, const ir::Setplay& sp, const StepIndex& index)
+      : cx_(cx), sp_(sp), index_(index), start_(index.find(0)),
+        g_{{std::vector<std::uint32_t>(sp.steps.size() + 1, 0), {}}, std::vector<bool>(sp.steps.size()),
+           std::vector<bool>(sp.steps.size())},
+        no_transitions_(sp.steps.size()) {}
 
-void check_graph(const Context& cx, const ir::Setplay& sp) {
-  for (const ir::Step& step : sp.steps) {
-    check_transition_lists(cx, step);
-    check_timing(cx, step);
+  void step(std::size_t i, const ir::Step& step) override {
+    check_transition_lists(cx_, step);
+    check_timing(cx_, step);
+    no_transitions_[i] = step.transitions.empty();
+    if (!sound_) return;
+    if (index_.find(step.id.value) != i) sound_ = false;
+    for (const ir::Transition& t : step.transitions) {
+      if (const auto* next = std::get_if<ir::NextStep>(&t.value)) {
+        const std::size_t target = index_.find(next->step.value);
+        if (target == StepIndex::npos) {
+          sound_ = false;
+          return;
+        }
+        g_.next.targets.push_back(static_cast<std::uint32_t>(target));
+      } else {
+        g_.ends[i] = true;
+        if (std::holds_alternative<ir::Finish>(t.value)) g_.finishes[i] = true;
+      }
+    }
+    g_.next.start[i + 1] = static_cast<std::uint32_t>(g_.next.targets.size());
   }
-  const StepIndex index(sp);
-  const std::size_t start = index.find(0);
-  if (start == StepIndex::npos) return;  // reported by check_steps
-  // A duplicate id or a missing target (reported by check_steps) breaks the
-  // graph: judging reachability without it would only repeat that error.
-  if (!graph_is_sound(sp, index)) return;
-  Graph g = build(sp, index);
-  auto reached = reachable_from(g, start);
-  auto finishing = can_finish(g);
-  // Steps in a cycle with no way out, and steps with no transitions, are
-  // reported as such; "no path to finish" would only repeat it. When step 0
-  // cannot finish, no step can: that is said once.
-  auto trapped = check_cycles(cx, sp, g, reached);
-  const bool all_stuck = !finishing[start];
-  for (std::size_t i = 0; i < sp.steps.size(); ++i) {
-    if (!reached[i]) {
-      cx.report(diag::unreachable_step(cx.at(sp.steps[i].id.range), sp.steps[i].id.value));
-    } else if (!finishing[i] && (!all_stuck || i == start) && !trapped[i] && !sp.steps[i].transitions.empty()) {
-      cx.report(diag::no_path_to_finish(cx.at(sp.steps[i].id.range), sp.steps[i].id.value));
+
+  void finish() override {
+    if (start_ == StepIndex::npos) return;  // reported by the steps pass
+    // A duplicate id or a missing target (reported by the steps pass) breaks
+    // the graph: judging reachability without it would only repeat that error.
+    if (!sound_) return;
+    auto reached = reachable_from(g_, start_);
+    auto finishing = can_finish(g_);
+    // Steps in a cycle with no way out, and steps with no transitions, are
+    // reported as such; "no path to finish" would only repeat it. When step 0
+    // cannot finish, no step can: that is said once.
+    auto trapped = check_cycles(cx_, sp_, g_, reached);
+    const bool all_stuck = !finishing[start_];
+    for (std::size_t i = 0; i < sp_.steps.size(); ++i) {
+      if (!reached[i]) {
+        cx_.report(diag::unreachable_step(cx_.at(sp_.steps[i].id.range), sp_.steps[i].id.value));
+      } else if (!finishing[i] && (!all_stuck || i == start_) && !trapped[i] && !no_transitions_[i]) {
+        cx_.report(diag::no_path_to_finish(cx_.at(sp_.steps[i].id.range), sp_.steps[i].id.value));
+      }
     }
   }
+
+ private:
+  const Context& cx_;
+  const ir::Setplay& sp_;
+  const StepIndex& index_;
+  const std::size_t start_;
+  Graph g_;
+  std::vector<bool> no_transitions_;
+  bool sound_ = true;
+};
+
+}  // namespace
+
+std::unique_ptr<Pass> graph_pass(const Context& cx, const ir::Setplay& sp, const StepIndex& index) {
+  return std::make_unique<GraphPass>(cx, sp, index);
 }
 
 }  // namespace setplay::sema

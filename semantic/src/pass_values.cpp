@@ -78,8 +78,17 @@ class ValueChecker : public Walker {
   std::vector<std::string_view> names_;
 };
 
+
+class Values : public Pass {
+ public:
+  Values(const Context& cx, const ir::Setplay& sp) : checker_(cx) { checker_.walk_setplay(sp); }
+  void step(std::size_t, const ir::Step& step) override { checker_.walk_step(step); }
+
+ private:
+  ValueChecker checker_;
+};
 }  // namespace
 
-void check_values(const Context& cx, const ir::Setplay& sp) { ValueChecker(cx).walk(sp); }
+std::unique_ptr<Pass> values_pass(const Context& cx, const ir::Setplay& sp) { return std::make_unique<Values>(cx, sp); }
 
 }  // namespace setplay::sema

@@ -16,11 +16,7 @@ namespace {
 
 constexpr std::string_view kMarker = "setplaytool: disable=";
 
-struct Suppression {
-  std::string code;  // as written
-  SourceRange scope;
-  bool used = false;
-};
+using Suppression = Suppressions::Entry;
 
 void parse(const ir::Comments& comments, SourceRange scope, std::vector<Suppression>& out) {
   for (const std::string& c : comments) {
@@ -56,25 +52,26 @@ void collect(const ir::Action& a, std::vector<Suppression>& out) {
   }
 }
 
-void collect(const ir::Setplay& sp, std::vector<Suppression>& out) {
+void collect_setplay(const ir::Setplay& sp, std::vector<Suppression>& out) {
   parse(sp.comments, sp.range, out);
   for (const auto& p : sp.parameters) parse(p.comments, p.range, out);
   if (sp.abort_condition) collect(*sp.abort_condition, out);
-  for (const auto& step : sp.steps) {
-    parse(step.comments, step.range, out);
-    for (const auto& part : step.participants) parse(part.comments, part.range, out);
-    if (step.condition) collect(*step.condition, out);
-    for (const auto& t : step.transitions) {
-      parse(t.comments, t.range, out);
-      ir::visit([&](const auto& x) {
-        if (x.condition) collect(*x.condition, out);
-        if (!x.directives) return;
-        for (const auto& d : x.directives->items) {
-          parse(d.comments, d.range, out);
-          for (const auto& a : d.actions.items) collect(a, out);
-        }
-      }, t.value);
-    }
+}
+
+void collect_step(const ir::Step& step, std::vector<Suppression>& out) {
+  parse(step.comments, step.range, out);
+  for (const auto& part : step.participants) parse(part.comments, part.range, out);
+  if (step.condition) collect(*step.condition, out);
+  for (const auto& t : step.transitions) {
+    parse(t.comments, t.range, out);
+    ir::visit([&](const auto& x) {
+      if (x.condition) collect(*x.condition, out);
+      if (!x.directives) return;
+      for (const auto& d : x.directives->items) {
+        parse(d.comments, d.range, out);
+        for (const auto& a : d.actions.items) collect(a, out);
+      }
+    }, t.value);
   }
 }
 
@@ -90,9 +87,12 @@ bool known(std::string_view code) {
 
 }  // namespace
 
-void apply_suppressions(FileId file, const ir::Setplay& sp, std::vector<Diagnostic>& diagnostics) {
-  std::vector<Suppression> suppressions;
-  collect(sp, suppressions);
+Suppressions::Suppressions(const ir::Setplay& sp) { collect_setplay(sp, entries_); }
+
+void Suppressions::step(const ir::Step& step) { collect_step(step, entries_); }
+
+void Suppressions::apply(FileId file, std::vector<Diagnostic>& diagnostics) {
+  std::vector<Suppression>& suppressions = entries_;
   if (suppressions.empty()) return;
 
   std::erase_if(diagnostics, [&](const Diagnostic& d) {

@@ -164,13 +164,19 @@ void Walker::step(const ir::Step& s) {
   step_ = nullptr;
 }
 
-void Walker::walk(const ir::Setplay& sp) {
+void Walker::walk_setplay(const ir::Setplay& sp) {
   setplay_ = &sp;
   players(sp.players, PlayerUse::declaration);
   if (sp.abort_condition) condition(*sp.abort_condition);
-  for (const auto& s : sp.steps) {
-    if (!s.has_errors) step(s);
-  }
+}
+
+void Walker::walk_step(const ir::Step& s) {
+  if (!s.has_errors) step(s);
+}
+
+void Walker::walk(const ir::Setplay& sp) {
+  walk_setplay(sp);
+  for (const auto& s : sp.steps) walk_step(s);
   setplay_ = nullptr;
 }
 
@@ -193,19 +199,54 @@ PlayerSet::PlayerSet(const std::vector<ir::PlayerRef>& players) {
   for (const auto& p : players) add(p);
 }
 
-void PlayerSet::add(const ir::PlayerRef& p) {
+namespace {
+bool same_player(const ir::PlayerRef& a, const ir::PlayerRef& b) {
+  const auto* ra = std::get_if<ir::RoleRef>(&a.value);
+  const auto* rb = std::get_if<ir::RoleRef>(&b.value);
+  if (ra != nullptr || rb != nullptr) return ra != nullptr && rb != nullptr && ra->name == rb->name;
+  const auto& fa = std::get<ir::FixedPlayer>(a.value);
+  const auto& fb = std::get<ir::FixedPlayer>(b.value);
+  return fa.team == fb.team && fa.number == fb.number;
+}
+}  // namespace
+
+void PlayerSet::hash(const ir::PlayerRef& p) {
   if (const auto* r = std::get_if<ir::RoleRef>(&p.value)) {
-    roles_.insert(r->name);
+    hashed_->roles.insert(r->name);
   } else {
     const auto& f = std::get<ir::FixedPlayer>(p.value);
-    fixed_.emplace(f.team, f.number);
+    hashed_->fixed.emplace(f.team, f.number);
   }
 }
 
+void PlayerSet::add(const ir::PlayerRef& p) {
+  if (count_ < kInPlace) {
+    in_place_[count_++] = &p;
+    return;
+  }
+  if (!hashed_) {
+    hashed_ = std::make_unique<Hashed>();
+    for (const ir::PlayerRef* q : in_place_) hash(*q);
+  }
+  hash(p);
+}
+
 bool PlayerSet::contains(const ir::PlayerRef& p) const {
-  if (const auto* r = std::get_if<ir::RoleRef>(&p.value)) return contains_role(r->name);
+  if (!hashed_) {
+    return std::any_of(in_place_.begin(), in_place_.begin() + static_cast<std::ptrdiff_t>(count_),
+                       [&](const ir::PlayerRef* q) { return same_player(*q, p); });
+  }
+  if (const auto* r = std::get_if<ir::RoleRef>(&p.value)) return hashed_->roles.count(r->name) != 0;
   const auto& f = std::get<ir::FixedPlayer>(p.value);
-  return fixed_.count({f.team, f.number}) != 0;
+  return hashed_->fixed.count({f.team, f.number}) != 0;
+}
+
+bool PlayerSet::contains_role(std::string_view name) const {
+  if (hashed_) return hashed_->roles.count(name) != 0;
+  return std::any_of(in_place_.begin(), in_place_.begin() + static_cast<std::ptrdiff_t>(count_), [&](const ir::PlayerRef* q) {
+    const auto* r = std::get_if<ir::RoleRef>(&q->value);
+    return r != nullptr && r->name == name;
+  });
 }
 
 bool undeclared_role(const PlayerSet& declared, const ir::PlayerRef& p) {

@@ -3,7 +3,9 @@
 // kind of use a player reference is).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string_view>
@@ -30,7 +32,12 @@ enum class PlayerUse {
 class Walker {
  public:
   virtual ~Walker() = default;
-  void walk(const ir::Setplay& setplay);
+  void walk(const ir::Setplay& setplay);  // walk_setplay, then walk_step of every step
+  // The same in parts, for the one traversal of the steps that all passes
+  // share (check.cpp): the setplay's `:players` and `:abortCond`, then one
+  // step at a time (a step the reader marked `has_errors` is skipped).
+  void walk_setplay(const ir::Setplay& setplay);
+  void walk_step(const ir::Step& step);
 
  protected:
   virtual void on_player(const ir::PlayerRef&, PlayerUse) {}
@@ -76,7 +83,9 @@ std::string describe(const ir::PlayerRef& p);
 // setplay's `:players`. Two references are the same player when they name the
 // same role or the same fixed player (a bare `6` is our player 6). Scanning
 // the list per reference made the participants pass quadratic (20,000 roles:
-// 8 s in Debug).
+// 8 s in Debug). A few players (a step's participants, usually) are kept in
+// place and scanned, with no allocation: one hash set per step was a third of
+// the checks' time at 100,000 steps.
 class PlayerSet {
  public:
   explicit PlayerSet(const std::vector<ir::PlayerRef>& players);
@@ -85,12 +94,19 @@ class PlayerSet {
     for (const auto& item : items) add(get(item));
   }
   bool contains(const ir::PlayerRef& p) const;
-  bool contains_role(std::string_view name) const { return roles_.count(name) != 0; }
+  bool contains_role(std::string_view name) const;
 
  private:
+  static constexpr std::size_t kInPlace = 4;
+  struct Hashed {
+    std::unordered_set<std::string_view> roles;  // views into the IR, which outlives the set
+    std::set<std::pair<ir::Team, std::int64_t>> fixed;
+  };
   void add(const ir::PlayerRef& p);
-  std::unordered_set<std::string_view> roles_;  // views into the IR, which outlives the set
-  std::set<std::pair<ir::Team, std::int64_t>> fixed_;
+  void hash(const ir::PlayerRef& p);
+  std::array<const ir::PlayerRef*, kInPlace> in_place_{};  // the first kInPlace, while there are no more
+  std::size_t count_ = 0;
+  std::unique_ptr<Hashed> hashed_;  // all of them, once there are more than kInPlace
 };
 // Whether `p` names a role that `:players` (`declared`) does not declare
 // (reported by the declarations pass; later passes skip such references).
