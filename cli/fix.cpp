@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -16,12 +17,30 @@ namespace setplay::cli {
 namespace {
 
 bool applicable(const Diagnostic& d, const SourceManager& sources) {
-  if (d.fixits.size() != 1) return false;
-  const Location& at = d.fixits.front().location;
-  if (at.file == kNoFile || at.file != d.location.file || at.precision != Precision::column) return false;
-  const SourceFile& file = sources.file(at.file);
+  if (d.fixits.empty() || d.location.file == kNoFile) return false;
+  const SourceFile& file = sources.file(d.location.file);
   if (file.path() == "<stdin>" || detect_format(file.text()) == InputFormat::binary) return false;
-  return at.range.begin <= at.range.end && at.range.end <= file.text().size();
+  return std::all_of(d.fixits.begin(), d.fixits.end(), [&](const FixIt& f) {
+    const Location& at = f.location;
+    return at.file == d.location.file && at.precision == Precision::column && at.range.begin <= at.range.end &&
+           at.range.end <= file.text().size();
+  });
+}
+
+bool in_file_order(const FixEdit& a, const FixEdit& b) {
+  return a.range.begin != b.range.begin ? a.range.begin < b.range.begin : a.range.end < b.range.end;
+}
+
+// The edits grouped by diagnostic, in the order of each one's first edit.
+std::vector<std::vector<FixEdit>> by_diagnostic(const std::vector<FixEdit>& edits) {
+  std::vector<std::vector<FixEdit>> groups;
+  std::map<const Diagnostic*, std::size_t> group_of;
+  for (const FixEdit& e : edits) {
+    auto [it, fresh] = group_of.try_emplace(e.diagnostic, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(e);
+  }
+  return groups;
 }
 
 // Splits sorted edits into those that touch nobody else's bytes and the rest.
@@ -44,12 +63,13 @@ void separate(std::vector<FixEdit> edits, FileFix& fix) {
     if (a.begin == b.begin && (a.begin == a.end || b.begin == b.end)) clash[i] = clash[i - 1] = true;
     if (b.end > edits[furthest].range.end) furthest = i;
   }
+  // A diagnostic with one clashing edit is left out with all its edits.
+  std::set<const Diagnostic*> unclear;
   for (std::size_t i = 0; i < edits.size(); ++i) {
-    if (clash[i]) {
-      fix.ambiguous.push_back(edits[i].diagnostic);
-    } else {
-      fix.edits.push_back(edits[i]);
-    }
+    if (clash[i] && unclear.insert(edits[i].diagnostic).second) fix.ambiguous.push_back(edits[i].diagnostic);
+  }
+  for (const FixEdit& e : edits) {
+    if (unclear.count(e.diagnostic) == 0) fix.edits.push_back(e);
   }
 }
 
@@ -58,13 +78,12 @@ void separate(std::vector<FixEdit> edits, FileFix& fix) {
 std::vector<FileFix> plan_fixes(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources) {
   std::map<FileId, std::vector<FixEdit>> by_file;
   for (const Diagnostic& d : diagnostics) {
-    if (applicable(d, sources)) by_file[d.location.file].push_back({d.fixits[0].location.range, &d});
+    if (!applicable(d, sources)) continue;
+    for (std::size_t i = 0; i < d.fixits.size(); ++i) by_file[d.location.file].push_back({d.fixits[i].location.range, &d, i});
   }
   std::vector<FileFix> plans;
   for (auto& [file, edits] : by_file) {
-    std::stable_sort(edits.begin(), edits.end(), [](const FixEdit& a, const FixEdit& b) {
-      return a.range.begin != b.range.begin ? a.range.begin < b.range.begin : a.range.end < b.range.end;
-    });
+    std::stable_sort(edits.begin(), edits.end(), in_file_order);
     FileFix plan{file, {}, {}};
     separate(std::move(edits), plan);
     plans.push_back(std::move(plan));
@@ -116,9 +135,11 @@ std::vector<FixEdit> safe_edits(const FileFix& fix, const SourceManager& sources
   };
   if (clean(fix.edits)) return fix.edits;
   std::vector<FixEdit> kept;
-  for (std::size_t i = 0; i < fix.edits.size() && i < kMaxSingleTries; ++i) {
+  const auto groups = by_diagnostic(fix.edits);
+  for (std::size_t i = 0; i < groups.size() && i < kMaxSingleTries; ++i) {
     std::vector<FixEdit> trial = kept;
-    trial.push_back(fix.edits[i]);  // edits stay in file order
+    trial.insert(trial.end(), groups[i].begin(), groups[i].end());
+    std::sort(trial.begin(), trial.end(), in_file_order);  // edits stay in file order
     if (clean(trial)) kept = std::move(trial);
   }
   return kept;
@@ -134,10 +155,11 @@ std::size_t apply_fixes(const std::vector<Diagnostic>& diagnostics, const Source
     const SourceFile& file = sources.file(plan.file);
     std::vector<FixEdit> edits = safe_edits(plan, sources, relint);
     for (const Diagnostic* d : plan.ambiguous) say(*d, "not fixed: another fix-it edits the same text");
-    for (const FixEdit& e : plan.edits) {
-      bool kept = std::any_of(edits.begin(), edits.end(), [&](const FixEdit& k) { return k.diagnostic == e.diagnostic; });
-      say(*e.diagnostic, kept ? "fixed: " + describe_fix(e.diagnostic->fixits[0], sources)
-                              : std::string("not fixed: the fixed text would not read back cleanly"));
+    for (const auto& group : by_diagnostic(plan.edits)) {
+      const Diagnostic* d = group.front().diagnostic;
+      bool kept = std::any_of(edits.begin(), edits.end(), [&](const FixEdit& k) { return k.diagnostic == d; });
+      say(*d, kept ? "fixed: " + describe_fix(d->fixits[0], sources)
+                   : std::string("not fixed: the fixed text would not read back cleanly"));
     }
     if (edits.empty()) continue;
     ++changed;

@@ -2,6 +2,7 @@
 // of a file with them applied.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -12,10 +13,13 @@
 
 namespace setplay::cli {
 
+// One fix-it of a diagnostic. A diagnostic may offer several (a misspelt XML
+// element is renamed in its start and end tags); they are applied together.
 struct FixEdit {
   SourceRange range;
-  const Diagnostic* diagnostic;  // whose only fix-it this is
-  const std::string& replacement() const { return diagnostic->fixits.front().replacement; }
+  const Diagnostic* diagnostic;  // whose fix-it this is
+  std::size_t fixit = 0;         // which of its fix-its
+  const std::string& replacement() const { return diagnostic->fixits[fixit].replacement; }
 };
 
 struct FileFix {
@@ -24,10 +28,11 @@ struct FileFix {
   std::vector<const Diagnostic*> ambiguous;  // fix-its that edit the same bytes as another
 };
 
-// A fix-it is a candidate when its diagnostic offers exactly one, it edits the
-// diagnostic's own file, a text file that is not standard input, and no other
-// fix-it touches the same bytes (two that overlap, or two insertions at one
-// place, are both left out as ambiguous: no order between them is right).
+// A diagnostic's fix-its are candidates when each edits the diagnostic's own
+// file, a text file that is not standard input, and no other fix-it touches
+// the same bytes (two that overlap, or two insertions at one place, are both
+// left out as ambiguous: no order between them is right). A diagnostic with
+// one such clash is left out whole: its fix-its are applied all or none.
 std::vector<FileFix> plan_fixes(const std::vector<Diagnostic>& diagnostics, const SourceManager& sources);
 
 std::string apply_edits(std::string_view text, const std::vector<FixEdit>& edits);
@@ -44,9 +49,9 @@ bool fix_improves(const std::vector<Diagnostic>& before, const std::vector<Diagn
 using Relint = std::function<std::vector<Diagnostic>(const std::string& path, std::string_view text)>;
 
 // The edits of `fix` that read back cleanly: all of them when they do
-// together; otherwise each is tried in turn on top of those kept so far (at
-// most kMaxSingleTries, each a re-read of the file), so that one bad fix-it
-// does not hold back the others.
+// together; otherwise each diagnostic's edits are tried in turn on top of
+// those kept so far (at most kMaxSingleTries, each a re-read of the file), so
+// that one bad fix-it does not hold back the others.
 inline constexpr std::size_t kMaxSingleTries = 64;
 std::vector<FixEdit> safe_edits(const FileFix& fix, const SourceManager& sources, const Relint& relint);
 

@@ -49,7 +49,7 @@ void Reader::reject(const XMLElement* e, Kind kind) {
   auto candidates = names(kind);
   if (auto near = nearest(name, candidates)) {
     d.message += fmt::format("; did you mean `<{}>`?", *near);
-    d.fix(loc_tag_name(e), std::string(*near));
+    fix_tag_name(d, e, *near);
   }
   report(std::move(d));
 }

@@ -86,7 +86,7 @@ bool XmlArgs::known_element(const XMLElement* e, std::size_t& index) {
   auto near = suggest(keys_, name, as_element);
   if (near) {
     d.message += fmt::format("; did you mean `<{}>`?", *near);
-    d.fix(reader_.loc_tag_name(e), std::string(*near));
+    reader_.fix_tag_name(d, e, *near);
   } else if (auto kind = kind_of(name)) {
     // Say which keyword element would hold it, if this form has one for it.
     std::string_view holder;

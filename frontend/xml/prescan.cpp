@@ -244,7 +244,8 @@ class Scanner {
       fatal_ = true;
       return;
     }
-    bindings_.resize(open_.back().scope);
+    result_.tags[top.tag].close_begin = static_cast<std::uint32_t>(pos_);
+    bindings_.resize(top.scope);
     open_.pop_back();
     pos_ = gt + 1;
   }
@@ -256,7 +257,7 @@ class Scanner {
     if (open_.empty() && root_seen_) {
       return malformed(pos_, name_end, fmt::format("a second root element `<{}>`: a document has one", name));
     }
-    TagSpan tag{name, static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(name_end), {}};
+    TagSpan tag{name, static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(name_end), 0, {}};
     std::size_t i = name_end;
     bool empty = false;
     for (;;) {
@@ -306,7 +307,7 @@ class Scanner {
     if (empty) {
       bindings_.resize(scope);
     } else {
-      open_.push_back({name, tag.begin, tag.name_end, scope});
+      open_.push_back({name, tag.begin, tag.name_end, scope, result_.tags.size()});
     }
     result_.tags.push_back(std::move(tag));
     pos_ = i;
@@ -376,6 +377,7 @@ class Scanner {
     std::uint32_t begin = 0;
     std::uint32_t name_end = 0;
     std::size_t scope = 0;  // bindings_ before this element's declarations
+    std::size_t tag = 0;    // its TagSpan in result_.tags
   };
 
   // The namespace declarations in scope, innermost last: a default

@@ -37,6 +37,7 @@ struct TagSpan {
   std::string_view name;
   std::uint32_t begin = 0;     // the `<`
   std::uint32_t name_end = 0;  // just after the name
+  std::uint32_t close_begin = 0;  // the `</` of its end tag; 0 for `<name .../>`
   std::vector<AttributeSpan> attributes;
 };
 

@@ -26,6 +26,14 @@ Location Reader::loc_tag_name(const XMLElement* e) const {
   return loc_line(e->GetLineNum());
 }
 
+void Reader::fix_tag_name(Diagnostic& d, const XMLElement* e, std::string_view name) const {
+  d.fix(loc_tag_name(e), std::string(name));
+  const TagSpan* t = tag(e);
+  if (t == nullptr || t->close_begin == 0) return;
+  const std::uint32_t begin = t->close_begin + 2;  // after `</`
+  d.fix({file_, {begin, static_cast<std::uint32_t>(begin + t->name.size())}, Precision::column}, std::string(name));
+}
+
 namespace {
 const AttributeSpan* find_attribute(const TagSpan* t, const XMLAttribute* a) {
   if (t == nullptr) return nullptr;

@@ -107,6 +107,8 @@ class Reader {
   // --- positions ---
   Location loc(const XMLElement* e) const;          // the `<name` of the start tag
   Location loc_tag_name(const XMLElement* e) const; // the name alone, for replacing it
+  // Renames `e` in its start tag and, unless it is `<name .../>`, in its end tag.
+  void fix_tag_name(Diagnostic& d, const XMLElement* e, std::string_view name) const;
   Location loc_name(const XMLElement* e, const XMLAttribute* a) const;
   Location loc_value(const XMLElement* e, const XMLAttribute* a) const;
   Location loc_line(int line) const;

@@ -264,3 +264,25 @@ TEST_CASE("free text comes back verbatim and must balance", "[xml]") {
   CHECK(read(xml_play(std::string(kLead) + std::string(kFinish), "", "<comment>a) (b</comment>"))->codes() ==
         std::vector<std::string>{"SP0307"});
 }
+
+TEST_CASE("a misspelt element is renamed in its start and its end tag", "[xml]") {
+  const std::string text = xml_play("<leadPlayer><playerRole roleName=\"a\"/></leadPlayer>"
+                                    "<transitions><nextStp id=\"0\"><condition><true/></condition></nextStp>"
+                                    "</transitions>");
+  auto r = read(text);
+  REQUIRE_FALSE(r->diags.diagnostics().empty());
+  const Diagnostic& d = r->diags.diagnostics().front();
+  CHECK(d.message.find("did you mean `<nextStep>`") != std::string::npos);
+  REQUIRE(d.fixits.size() == 2);
+  CHECK(d.fixits[0].location.range.begin == text.find("<nextStp") + 1);
+  CHECK(d.fixits[1].location.range.begin == text.find("</nextStp") + 2);
+  for (const FixIt& f : d.fixits) {
+    CHECK(f.replacement == "nextStep");
+    CHECK(f.location.range.end - f.location.range.begin == std::string_view("nextStp").size());
+  }
+  SECTION("an empty-element tag has one name to fix") {
+    auto empty = read(xml_play("<leadPlayer><playerRole roleName=\"a\"/></leadPlayer><transitions><finsh/></transitions>"));
+    REQUIRE_FALSE(empty->diags.diagnostics().empty());
+    CHECK(empty->diags.diagnostics().front().fixits.size() == 1);
+  }
+}
