@@ -1,5 +1,6 @@
 // Keyword arguments of an XML form: attributes and keyword elements, in
 // document order, with the s-expression reader's diagnostics.
+#include <string>
 #include <vector>
 
 #include "reader.hpp"
@@ -34,11 +35,20 @@ std::optional<std::size_t> find_key(std::span<const XKey> keys, std::string_view
   return std::nullopt;
 }
 
+// Whether `form` gives the key `name`, as an attribute or an element.
+bool gives(const XMLElement* form, std::string_view name) {
+  const std::string key(name);
+  return form->Attribute(key.c_str()) != nullptr || form->FirstChildElement(key.c_str()) != nullptr;
+}
+
+// The nearest key to a misspelt `name`, among those the form does not give
+// already: `nme` beside `name` is not a second `name`.
 template <typename Accepts>
-std::optional<std::string_view> suggest(std::span<const XKey> keys, std::string_view name, Accepts accepts) {
+std::optional<std::string_view> suggest(const XMLElement* form, std::span<const XKey> keys, std::string_view name,
+                                        Accepts accepts) {
   std::vector<std::string_view> candidates;
   for (const XKey& k : keys) {
-    if (accepts(k.as)) candidates.push_back(k.name);
+    if (accepts(k.as) && !gives(form, k.name)) candidates.push_back(k.name);
   }
   return nearest(name, candidates);
 }
@@ -62,7 +72,7 @@ bool XmlArgs::known_attribute(const XMLAttribute* a, std::size_t& index) {
     return true;
   }
   auto d = diag::unknown_keyword(reader_.loc_name(form_, a), name, fmt::format("<{}>", form_->Name()));
-  auto near = suggest(keys_, name, as_attribute);
+  auto near = suggest(form_, keys_, name, as_attribute);
   if (near) {
     d.message += fmt::format("; did you mean `{}`?", *near);
     d.fix(reader_.loc_name(form_, a), std::string(*near));
@@ -83,7 +93,7 @@ bool XmlArgs::known_element(const XMLElement* e, std::size_t& index) {
     return true;
   }
   auto d = diag::unknown_keyword(reader_.loc_tag_name(e), fmt::format("<{}>", name), fmt::format("<{}>", form_->Name()));
-  auto near = suggest(keys_, name, as_element);
+  auto near = suggest(form_, keys_, name, as_element);
   if (near) {
     d.message += fmt::format("; did you mean `<{}>`?", *near);
     reader_.fix_tag_name(d, e, *near);

@@ -265,6 +265,37 @@ TEST_CASE("free text comes back verbatim and must balance", "[xml]") {
         std::vector<std::string>{"SP0307"});
 }
 
+TEST_CASE("a misspelt key gets no did-you-mean for a key the form gives already", "[xml]") {
+  auto with = [](std::string_view attributes) {
+    return fmt::format(
+        "<playbook xmlns=\"urn:setplaytool:setplay\" formatVersion=\"1\">\n"
+        "<setplay {}>\n"
+        "<players><playerRole roleName=\"a\"/></players>\n"
+        "<steps><step id=\"0\"><participants><playerRole roleName=\"a\"/></participants>\n"
+        "<leadPlayer><playerRole roleName=\"a\"/></leadPlayer><transitions><finish/></transitions>\n"
+        "</step></steps></setplay></playbook>\n",
+        attributes);
+  };
+  SECTION("alone, `nme` means `name`") {
+    auto r = read(with("nme=\"s\""));
+    REQUIRE(r->codes() == std::vector<std::string>{"SP0105"});
+    const Diagnostic& d = r->diags.diagnostics().front();
+    CHECK(d.message.find("did you mean `name`") != std::string::npos);
+    REQUIRE(d.fixits.size() == 1);
+    CHECK(d.fixits[0].replacement == "name");
+  }
+  for (std::string_view attributes : {"nme=\"s\" name=\"t\"", "name=\"t\" nme=\"s\""}) {
+    DYNAMIC_SECTION("beside `name`: " << attributes) {
+      auto r = read(with(attributes));
+      // Only the unknown key: neither a suggestion nor a `name` given twice.
+      REQUIRE(r->codes() == std::vector<std::string>{"SP0105"});
+      const Diagnostic& d = r->diags.diagnostics().front();
+      CHECK(d.message.find("did you mean") == std::string::npos);
+      CHECK(d.fixits.empty());
+    }
+  }
+}
+
 TEST_CASE("a misspelt element is renamed in its start and its end tag", "[xml]") {
   const std::string text = xml_play("<leadPlayer><playerRole roleName=\"a\"/></leadPlayer>"
                                     "<transitions><nextStp id=\"0\"><condition><true/></condition></nextStp>"
