@@ -13,7 +13,6 @@
 #include <utility>
 
 #include <fmt/format.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "setplay/diagnostics/suggest.hpp"
@@ -146,19 +145,10 @@ int parse_verb_options(const std::string& verb, const std::string& synopsis, int
   return kOk;
 }
 
-int check_output_not_input(std::string_view verb, const std::string& output, const std::vector<std::string>& paths) {
-  struct stat out {};
-  if (output.empty() || output == "-" || ::stat(output.c_str(), &out) != 0) return -1;
-  DiagnosticEngine ignored;  // the real expansion reports
-  for (const std::string& file : expand_paths(paths, ignored)) {
-    struct stat in {};
-    if (file != "-" && ::stat(file.c_str(), &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino) {
-      std::cerr << fmt::format("setplaytool {}: error: the output `{}` is also an input{}; write to another file\n",
-                               verb, output, file == output ? "" : fmt::format(" (`{}`)", file));
-      return kUsageOrIo;
-    }
-  }
-  return -1;
+int output_is_input(std::string_view verb, const std::string& output, const std::string& input) {
+  std::cerr << fmt::format("setplaytool {}: error: the output `{}` is also an input{}; write to another file\n", verb,
+                           output, input == output ? "" : fmt::format(" (`{}`)", input));
+  return kUsageOrIo;
 }
 
 int check_binary_stdout(std::string_view verb, const std::string& output) {

@@ -68,9 +68,10 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 using driver::expand_paths;
 
 // `-o FILE` must not be one of the inputs (`encode -o in.setplay in.setplay`
-// would replace the source): compares identities (st_dev, st_ino) with every
-// input PATH... expands to. Prints the usage error and returns 2, or -1.
-int check_output_not_input(std::string_view verb, const std::string& output, const std::vector<std::string>& paths);
+// would replace the source). The reading finds it, where PATH... is expanded
+// (driver::Inputs::output_is_input, Outcome::output_is_input); this prints
+// the usage error for `input` and returns 2.
+int output_is_input(std::string_view verb, const std::string& output, const std::string& input);
 
 // Binary output (encode, convert --to binary, graph --render png) goes to
 // standard output only when that is not a terminal. Prints the usage error

@@ -86,7 +86,6 @@ int run_convert(int argc, char** argv) {
   if (*target == InputFormat::binary && !to_dot) {
     if (int code = check_binary_stdout("convert", output); code >= 0) return code;
   }
-  if (int code = check_output_not_input("convert", output, common.paths); code >= 0) return code;
 
   DiagnosticPrinter printer(common);
   driver::TextConsumer consumer = printer.consumer();
@@ -97,7 +96,11 @@ int run_convert(int argc, char** argv) {
   convert_options.strip = strip;
   convert_options.max_errors = common.max_errors;
   convert_options.writer.sexpr = *sexpr_options;
+  convert_options.output_file = output;
   driver::ConvertResult converted = driver::convert(common.paths, convert_options, sources, consumer);
+  if (converted.outcome == driver::Outcome::output_is_input) {
+    return output_is_input("convert", output, converted.output_is_input);
+  }
   if (int code = exit_code_of(converted.outcome); code >= 0) return code;
   const std::string& text = converted.output;
   if (output == "-") {

@@ -40,12 +40,13 @@ int check_dot_timeout(std::string_view verb, double seconds) {
 }
 
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
-                     DrawingInput& input) {
+                     DrawingInput& input, const std::string& output) {
   if (int code = check_common_usage(verb, common); code >= 0) return code;
   DiagnosticPrinter printer(common);
   SourceManager& sources = input.sources;
   DiagnosticEngine diagnostics(common.max_errors);
-  Inputs inputs = read_inputs(common.paths, sources, diagnostics);
+  Inputs inputs = read_inputs(common.paths, sources, diagnostics, {}, output);
+  if (inputs.output_is_input) return output_is_input(verb, output, *inputs.output_is_input);
   for (const Input& in : inputs.files) {
     if (!diagnostics.has_errors()) check(in.playbook, diagnostics);
   }

@@ -34,9 +34,10 @@ inline constexpr std::string_view kDrawingExitCodes =
 void add_dot_timeout_option(po::options_description& options, double& seconds);
 int check_dot_timeout(std::string_view verb, double seconds);
 
-// Returns an exit code to stop with, or -1 with `input` filled.
+// Returns an exit code to stop with, or -1 with `input` filled. `output`: the
+// file the verb will write, refused when it is an input (output_is_input).
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
-                     DrawingInput& input);
+                     DrawingInput& input, const std::string& output = {});
 
 // The graph facts of every setplay, for write_dot (driver/convert.hpp).
 using driver::dot_options_for;

@@ -32,12 +32,13 @@ int run_encode(int argc, char** argv) {
   }
   if (int code = check_common_usage("encode", common); code >= 0) return code;
   if (int code = check_binary_stdout("encode", output); code >= 0) return code;
-  if (int code = check_output_not_input("encode", output, common.paths); code >= 0) return code;
 
   DiagnosticPrinter printer(common);
   driver::TextConsumer consumer = printer.consumer();
   SourceManager sources;
-  driver::ConvertResult encoded = driver::encode(common.paths, {strip, common.max_errors}, sources, consumer);
+  driver::ConvertResult encoded =
+      driver::encode(common.paths, {strip, common.max_errors, output}, sources, consumer);
+  if (encoded.outcome == driver::Outcome::output_is_input) return output_is_input("encode", output, encoded.output_is_input);
   if (int code = exit_code_of(encoded.outcome); code >= 0) return code;
   const std::string& bytes = encoded.output;
   if (output == "-") {

@@ -34,7 +34,6 @@ int run_graph(int argc, char** argv) {
   if (render == "png") {
     if (int code = check_binary_stdout("graph", output); code >= 0) return code;
   }
-  if (int code = check_output_not_input("graph", output, common.paths); code >= 0) return code;
   std::optional<std::string> dot;
   if (!render.empty()) {
     // Said before any work, so a missing tool is never mistaken for bad input.
@@ -46,7 +45,7 @@ int run_graph(int argc, char** argv) {
     }
   }
   DrawingInput input;
-  if (int code = load_for_drawing("graph", common, setplay_name, input); code >= 0) return code;
+  if (int code = load_for_drawing("graph", common, setplay_name, input, output); code >= 0) return code;
   std::string text = write_dot(input.playbook, dot_options_for(input.playbook));
   if (dot) {
     DotRun run = run_dot(*dot, text, render, dot_timeout);

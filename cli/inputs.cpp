@@ -21,7 +21,8 @@ int exit_code_of(driver::Outcome outcome) {
     case driver::Outcome::ok: return -1;
     case driver::Outcome::input_errors: return kInputErrors;
     case driver::Outcome::io_failed:
-    case driver::Outcome::binary_input: return kUsageOrIo;
+    case driver::Outcome::binary_input:
+    case driver::Outcome::output_is_input: return kUsageOrIo;
   }
   return kInternal;
 }

@@ -80,9 +80,8 @@ int run_render(int argc, char** argv) {
               << "`: name it *.svg or *.html, or give --format svg|html\n";
     return kUsageOrIo;
   }
-  if (int code = check_output_not_input("render", output, common.paths); code >= 0) return code;
   DrawingInput input;
-  if (int code = load_for_drawing("render", common, setplay_name, input); code >= 0) return code;
+  if (int code = load_for_drawing("render", common, setplay_name, input, output); code >= 0) return code;
   FieldDrawOptions draw;
   draw.league = *league;
   draw.full_field = full_field;

@@ -76,7 +76,6 @@ int run_simulate(int argc, char** argv) {
   if (!output.empty()) {
     if (runs > 1) return usage("-o replays one run: it cannot be used with --runs");
     if (output == "-") return usage("-o needs a file name: the trace goes to standard output");
-    if (int code = check_output_not_input("simulate", output, common.paths); code >= 0) return code;
     if (output == scenario_path) return usage("-o `" + output + "` is the scenario file");
   }
   std::optional<geometry::League> league_option;
@@ -104,7 +103,7 @@ int run_simulate(int argc, char** argv) {
     if (setplay_name.empty() && scenario->setplay) setplay_name = *scenario->setplay;
   }
   DrawingInput input;
-  if (int code = load_for_drawing("simulate", common, setplay_name, input); code >= 0) return code;
+  if (int code = load_for_drawing("simulate", common, setplay_name, input, output); code >= 0) return code;
   const ir::Setplay& setplay = input.playbook.setplays.front();
   if (setplay.players.items.size() > runtime::kMaxPlayers || setplay.parameters.size() > runtime::kMaxParameters) {
     std::cerr << "setplaytool simulate: error: `" << setplay.name << "` has more than " << runtime::kMaxPlayers

@@ -97,7 +97,12 @@ ConvertResult convert(const std::vector<std::string>& paths, const ConvertOption
   ReadOptions read;
   read.format = options.from;
   read.libsetplay_spelling = options.writer.sexpr.libsetplay;
-  Inputs inputs = read_inputs(paths, sources, diagnostics, read);
+  Inputs inputs = read_inputs(paths, sources, diagnostics, read, options.output_file);
+  if (inputs.output_is_input) {
+    result.outcome = Outcome::output_is_input;
+    result.output_is_input = *inputs.output_is_input;
+    return result;
+  }
   const std::size_t files = inputs.files.size();
   // XML's limits are checked per input, where the positions still fit.
   if (!inputs.io_failed && !diagnostics.has_errors() && options.to == Target::xml) {
@@ -134,6 +139,7 @@ ConvertResult encode(const std::vector<std::string>& paths, const EncodeOptions&
   convert_options.to = Target::binary;
   convert_options.strip = options.strip;
   convert_options.max_errors = options.max_errors;
+  convert_options.output_file = options.output_file;
   return convert(paths, convert_options, sources, consumer);
 }
 

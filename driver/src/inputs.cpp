@@ -9,8 +9,13 @@
 namespace setplay::driver {
 
 bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                      const std::function<void(const std::string& path, FileId file)>& read) {
+                      const std::function<void(const std::string& path, FileId file)>& read,
+                      const std::string& output, std::optional<std::string>* output_is_input) {
   auto files = expand_paths(paths, diagnostics);
+  if (auto input = input_that_is(output, files)) {
+    if (output_is_input != nullptr) *output_is_input = std::move(input);
+    return false;
+  }
   bool ok = !diagnostics.has_errors();
   for (const std::string& path : files) {
     if (diagnostics.limit_reached()) break;
@@ -25,9 +30,9 @@ bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sour
 }
 
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   const ReadOptions& options) {
+                   const ReadOptions& options, const std::string& output) {
   Inputs inputs;
-  inputs.io_failed = !each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
+  const bool ok = each_loaded_file(paths, sources, diagnostics, [&](const std::string& path, FileId file) {
     Input in;
     in.path = path;
     in.file = file;
@@ -36,7 +41,8 @@ Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources
     read.format = in.format;
     in.playbook = read_source(sources, file, diagnostics, read);
     inputs.files.push_back(std::move(in));
-  });
+  }, output, &inputs.output_is_input);
+  inputs.io_failed = !ok && !inputs.output_is_input;
   return inputs;
 }
 

@@ -106,4 +106,14 @@ std::vector<std::string> expand_paths(const std::vector<std::string>& paths, Dia
   return files;
 }
 
+std::optional<std::string> input_that_is(const std::string& output, const std::vector<std::string>& files) {
+  struct stat out {};
+  if (output.empty() || output == "-" || ::stat(output.c_str(), &out) != 0) return std::nullopt;
+  for (const std::string& file : files) {
+    struct stat in {};
+    if (file != "-" && ::stat(file.c_str(), &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino) return file;
+  }
+  return std::nullopt;
+}
+
 }  // namespace setplay::driver

@@ -134,3 +134,25 @@ TEST_CASE("read_inputs reads every input with the ReadOptions given", "[driver]"
     CHECK(diagnostics.has_errors());  // s-expressions are not XML
   }
 }
+
+TEST_CASE("convert refuses to write over an input, found where the paths are expanded", "[driver]") {
+  TempFiles temp;
+  const std::string input = temp.write("in.setplay", read_whole(kExample));
+  const std::string dir = input.substr(0, input.rfind('/'));
+  driver::CollectingConsumer collected;
+  for (const std::string& given : {input, dir}) {
+    SourceManager sources;
+    driver::ConvertOptions options;
+    options.to = driver::Target::xml;
+    options.output_file = input;
+    driver::ConvertResult result = driver::convert({given}, options, sources, collected);
+    CHECK(result.outcome == driver::Outcome::output_is_input);
+    CHECK(result.output_is_input == input);
+    CHECK(result.output.empty());
+  }
+  CHECK(collected.finished == 0);  // nothing read, nothing reported
+  SourceManager sources;
+  driver::EncodeOptions elsewhere;
+  elsewhere.output_file = temp.write("out.spb", "");
+  CHECK(driver::encode({input}, elsewhere, sources, collected).outcome == driver::Outcome::ok);
+}

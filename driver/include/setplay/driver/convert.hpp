@@ -27,6 +27,7 @@ enum class Outcome {
   input_errors,  // an input (or what the writer had to say of it) has errors
   io_failed,     // a path could not be read
   binary_input,  // fmt only: an input is a binary playbook, which has no layout
+  output_is_input,  // convert, encode: the file to write is an input; nothing was read or reported
 };
 
 // One input of fmt: its text as the writer of its own syntax puts it.
@@ -62,12 +63,14 @@ struct ConvertOptions {
   bool strip = false;               // binary: drop comments, `:comment` text and names
   std::size_t max_errors = 20;
   WriterOptions writer;
+  std::string output_file;  // where the caller will write the result, if a file: must not be an input
 };
 
 struct ConvertResult {
   Outcome outcome = Outcome::ok;
   std::string output;  // the text or the bytes, with Outcome::ok
   ReportSummary summary;
+  std::string output_is_input;  // with Outcome::output_is_input: the input that is `output_file`
 };
 
 // All inputs as one playbook (merge), written as `to` says.
@@ -77,6 +80,7 @@ ConvertResult convert(const std::vector<std::string>& paths, const ConvertOption
 struct EncodeOptions {
   bool strip = false;
   std::size_t max_errors = 20;
+  std::string output_file;  // as in ConvertOptions
 };
 
 // convert to binary, the syntax of each input from its content.

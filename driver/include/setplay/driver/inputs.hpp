@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,18 +25,27 @@ struct Input {
 struct Inputs {
   std::vector<Input> files;
   bool io_failed = false;  // a path could not be read
+  // The input that is the file the caller means to write (`output` below):
+  // then nothing was read.
+  std::optional<std::string> output_is_input;
 };
 
 // Expands PATH... and loads each file in turn, up to the error cap, handing
 // each loaded one to `read(path, file)`. False when a path could not be read.
+// `output`, if given, is a file the caller will write: when it is one of the
+// files PATH... stands for (input_that_is), nothing is loaded, that file is
+// put in `*output_is_input`, and the result is false. So the paths are
+// expanded once, for the check and for the reading.
 bool each_loaded_file(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                      const std::function<void(const std::string& path, FileId file)>& read);
+                      const std::function<void(const std::string& path, FileId file)>& read,
+                      const std::string& output = {}, std::optional<std::string>* output_is_input = nullptr);
 
 // Expands PATH... (see expand_paths) and reads every file with `options`:
 // its `format` forces the syntax instead of detecting it from each file's
-// content; the other fields go to the reader as they are.
+// content; the other fields go to the reader as they are. `output`: see
+// each_loaded_file.
 Inputs read_inputs(const std::vector<std::string>& paths, SourceManager& sources, DiagnosticEngine& diagnostics,
-                   const ReadOptions& options = {});
+                   const ReadOptions& options = {}, const std::string& output = {});
 
 // The inputs' setplays as one playbook, in order (convert, encode). Comments
 // after the last setplay of one file stand before the first setplay of the

@@ -1,6 +1,7 @@
 // PATH... as the verbs take it: files, directories and `-`.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,5 +18,11 @@ namespace setplay::driver {
 // directory walk none. A directory with no setplay file gets a note (SP0910). Missing paths are
 // reported (SP0901) and left out.
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths, DiagnosticEngine& diagnostics);
+
+// The first of `files` (as expand_paths lists them) that is the existing file
+// `output`, compared by identity (st_dev, st_ino), so that a link or another
+// spelling of an input is one too; nothing when `output` is empty, `-` or
+// does not exist.
+std::optional<std::string> input_that_is(const std::string& output, const std::vector<std::string>& files);
 
 }  // namespace setplay::driver
