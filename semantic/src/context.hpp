@@ -25,7 +25,7 @@ class StepIndex;
 // (check.cpp): its constructor checks what concerns the setplay as a whole,
 // step() is called for every step in order, finish() after the last. Each
 // step's IR is so read once for all passes while it is in the cache; with a
-// traversal per pass, 100,000 steps took 29x the time of 10,000 (the IR of a
+// traversal per pass, 100,000 steps took 15-24x the time of 10,000 (the IR of a
 // long setplay is far larger than the caches, and each pass read all of it
 // from memory again). A pass reports to its own Context, and the outputs are
 // joined in pass order, so the diagnostics come out as if the passes ran one
