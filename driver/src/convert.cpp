@@ -94,7 +94,15 @@ ConvertResult convert(const std::vector<std::string>& paths, const ConvertOption
   ConvertResult result;
   DiagnosticEngine diagnostics(options.max_errors);
   // dot draws the playbook; its inputs are read as for any text target.
-  Inputs inputs = read_inputs(paths, sources, diagnostics, options.from, options.writer.sexpr.libsetplay);
+  ReadOptions read;
+  read.format = options.from;
+  read.libsetplay_spelling = options.writer.sexpr.libsetplay;
+  Inputs inputs = read_inputs(paths, sources, diagnostics, read, options.output_file);
+  if (inputs.output_is_input) {
+    result.outcome = Outcome::output_is_input;
+    result.output_is_input = *inputs.output_is_input;
+    return result;
+  }
   const std::size_t files = inputs.files.size();
   // XML's limits are checked per input, where the positions still fit.
   if (!inputs.io_failed && !diagnostics.has_errors() && options.to == Target::xml) {
@@ -131,6 +139,7 @@ ConvertResult encode(const std::vector<std::string>& paths, const EncodeOptions&
   convert_options.to = Target::binary;
   convert_options.strip = options.strip;
   convert_options.max_errors = options.max_errors;
+  convert_options.output_file = options.output_file;
   return convert(paths, convert_options, sources, consumer);
 }
 

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "setplay/driver/convert.hpp"
+#include "setplay/driver/inputs.hpp"
 #include "temp_files.hpp"
 
 using namespace setplay;
@@ -95,4 +96,63 @@ TEST_CASE("encode gives the binary form, or nothing and the reason", "[driver]")
   CHECK(none.output.empty());
   REQUIRE_FALSE(collected.diagnostics.empty());
   CHECK(collected.diagnostics.back().kind == DiagnosticKind::cannot_read);
+}
+
+TEST_CASE("read_inputs reads every input with the ReadOptions given", "[driver]") {
+  TempFiles temp;
+  std::string text = read_whole(kExample);
+  const std::string wait = ":waitTime 15";
+  REQUIRE(text.find(wait) != std::string::npos);
+  text.replace(text.find(wait), wait.size(), ":waitTime 1.5");  // the library wants digits only
+  const std::string path = temp.write("spelt.setplay", text);
+  auto unsigned_spellings = [](const driver::Inputs& inputs) {
+    std::size_t n = 0;
+    for (const driver::Input& in : inputs.files) {
+      for (const ir::Setplay& sp : in.playbook.setplays) {
+        for (const ir::SpellingNote& note : sp.spelling) n += note.kind == ir::SpellingNote::Kind::unsigned_spelling;
+      }
+    }
+    return n;
+  };
+  SourceManager sources;
+  DiagnosticEngine diagnostics;
+  ReadOptions options;
+  SECTION("the spelling scan runs only when asked for") {
+    CHECK(unsigned_spellings(driver::read_inputs({path}, sources, diagnostics, options)) == 0);
+    options.libsetplay_spelling = true;
+    driver::Inputs spelt = driver::read_inputs({path}, sources, diagnostics, options);
+    REQUIRE(spelt.files.size() == 1);
+    CHECK(spelt.files[0].format == InputFormat::sexpr);
+    CHECK(unsigned_spellings(spelt) == 1);
+    CHECK_FALSE(diagnostics.has_errors());
+  }
+  SECTION("a forced format is used instead of the detected one") {
+    options.format = InputFormat::xml;
+    driver::Inputs forced = driver::read_inputs({path}, sources, diagnostics, options);
+    REQUIRE(forced.files.size() == 1);
+    CHECK(forced.files[0].format == InputFormat::xml);
+    CHECK(diagnostics.has_errors());  // s-expressions are not XML
+  }
+}
+
+TEST_CASE("convert refuses to write over an input, found where the paths are expanded", "[driver]") {
+  TempFiles temp;
+  const std::string input = temp.write("in.setplay", read_whole(kExample));
+  const std::string dir = input.substr(0, input.rfind('/'));
+  driver::CollectingConsumer collected;
+  for (const std::string& given : {input, dir}) {
+    SourceManager sources;
+    driver::ConvertOptions options;
+    options.to = driver::Target::xml;
+    options.output_file = input;
+    driver::ConvertResult result = driver::convert({given}, options, sources, collected);
+    CHECK(result.outcome == driver::Outcome::output_is_input);
+    CHECK(result.output_is_input == input);
+    CHECK(result.output.empty());
+  }
+  CHECK(collected.finished == 0);  // nothing read, nothing reported
+  SourceManager sources;
+  driver::EncodeOptions elsewhere;
+  elsewhere.output_file = temp.write("out.spb", "");
+  CHECK(driver::encode({input}, elsewhere, sources, collected).outcome == driver::Outcome::ok);
 }
