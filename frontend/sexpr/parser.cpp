@@ -384,8 +384,12 @@ std::optional<std::size_t> KeywordArgs::next() {
     auto it = std::find_if(keys_.begin(), keys_.end(), [&](const KeySpec& k) { return k.name == t.text; });
     if (it == keys_.end()) {
       if (p.recover_unclosed(form_)) return std::nullopt;
+      // A key the form already gave is no candidate: suggesting it would
+      // only turn the misspelling into a repeated key.
       std::vector<std::string_view> names;
-      for (const KeySpec& k : keys_) names.push_back(k.name);
+      for (std::size_t i = 0; i < keys_.size(); ++i) {
+        if (!seen_[i]) names.push_back(keys_[i].name);
+      }
       auto d = diag::unknown_keyword(p.loc(t.range), fmt::format(":{}", t.text), form_.head);
       auto near = nearest(t.text, names);
       if (near) {

@@ -15,10 +15,12 @@
 #include "../forms/comment_sink.hpp"
 #include "forms.hpp"
 #include "lexer.hpp"
-#include "what.hpp"
+#include "../common/what.hpp"
 #include "setplay/frontend/read.hpp"
 
 namespace setplay::sexpr {
+
+using lexical::What;
 
 // A keyword's row in the language table (its XML spelling is not read here).
 using KeySpec = syntax::Key;

@@ -109,15 +109,15 @@ class Cursor::Keywords {
     return r_.player_list(args_.element(), declaring);
   }
   std::optional<ir::IntegerValue> integer_value() {
-    return r_.integer_value(e_, args_.attribute(), args_.element(), what());
+    return r_.integer_value(e_, args_.attribute(), args_.element(), key_what());
   }
-  std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), what()); }
+  std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), key_what()); }
   std::optional<ir::Object> object();
   std::optional<ir::Point> point() { return r_.point_in(args_.element()); }
   std::optional<ir::Condition> condition() { return r_.condition_in(args_.element()); }
   std::optional<ir::PlayerRef> player();
   std::optional<ir::Number> number(bool non_negative) {
-    return r_.number(e_, args_.attribute(), what(), non_negative);
+    return r_.number(e_, args_.attribute(), key_what(), non_negative);
   }
   std::optional<ir::Integer> integer(std::string_view what, std::int64_t min, std::int64_t max) {
     return r_.integer(e_, args_.attribute(), what, min, max);
@@ -146,7 +146,7 @@ class Cursor::Keywords {
   std::optional<ir::Integer> player_number() {
     return r_.integer(e_, args_.attribute(), "a player number", 0, limits::kMaxJersey);
   }
-  std::optional<std::string> name_value() { return r_.name_value(e_, args_.attribute(), what()); }
+  std::optional<std::string> name_value() { return r_.name_value(e_, args_.attribute(), key_what()); }
   // A word of a closed set (a team, a ball-move type) in an attribute: its
   // value, or nothing after reporting `unknown`.
   template <typename Parse, typename Unknown>
@@ -169,8 +169,10 @@ class Cursor::Keywords {
     });
   }
 
-  // The current key in a message: "`id`".
-  std::string what() const { return fmt::format("`{}`", keys_[key_].name); }
+  // The current key in a message: "`id`"; key_what() spells it out only
+  // when a message is made.
+  std::string what() const { return key_what().str(); }
+  lexical::What key_what() const { return {keys_[key_].name, lexical::What::Style::code}; }
 
  private:
 

@@ -184,7 +184,7 @@ std::optional<ir::Comparison> Cursor::comparison(std::string_view head, SourceRa
       auto op = forms::compare_op_word(*this, trim_xml_space(a->Value()), r_.loc_value(e_, a));
       if (op) cmp.op = *op;
       ok = ok && op.has_value();
-    } else if (auto value = r_.integer(e_, a, fmt::format("the `<{}>` value", head), limits::comparison_minimum(head),
+    } else if (auto value = r_.integer(e_, a, lexical::What(head, lexical::What::Style::element_value_of), limits::comparison_minimum(head),
                                        limits::kMaxCount)) {
       cmp.value = *value;
     } else {

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <tinyxml2.h>
 
+#include "../common/what.hpp"
 #include "../forms/comment_sink.hpp"
 #include "prescan.hpp"
 #include "xml_text.hpp"
@@ -92,16 +93,16 @@ class Reader {
   bool no_arguments(const XMLElement* e);
 
   // --- values in attributes ---
-  std::optional<std::string> name_value(const XMLElement* e, const XMLAttribute* a, std::string_view what);
-  std::optional<ir::Number> number(const XMLElement* e, const XMLAttribute* a, std::string_view what, bool non_negative);
-  std::optional<ir::Integer> integer(const XMLElement* e, const XMLAttribute* a, std::string_view what,
+  std::optional<std::string> name_value(const XMLElement* e, const XMLAttribute* a, const lexical::What& what);
+  std::optional<ir::Number> number(const XMLElement* e, const XMLAttribute* a, const lexical::What& what, bool non_negative);
+  std::optional<ir::Integer> integer(const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
                                      std::int64_t min, std::int64_t max);
   // A decimal or integer keyword: the attribute (number or bare name) or the
   // element holding `<decimal name=.../>` / `<integer name=.../>`.
   std::optional<ir::DecimalValue> decimal(const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
-                                          std::string_view what);
+                                          const lexical::What& what);
   std::optional<ir::IntegerValue> integer_value(const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
-                                                std::string_view what);
+                                                const lexical::What& what);
   std::optional<ir::ParamRef> param_form(const XMLElement* e, ir::ParamType type);
 
   // --- positions ---

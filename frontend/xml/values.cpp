@@ -7,16 +7,16 @@
 
 namespace setplay::xml {
 
-std::optional<std::string> Reader::name_value(const XMLElement* e, const XMLAttribute* a, std::string_view what) {
+std::optional<std::string> Reader::name_value(const XMLElement* e, const XMLAttribute* a, const lexical::What& what) {
   std::string_view text = trim_xml_space(a->Value());
   if (!is_setplay_name(text)) {
-    report(diag::wrong_value_kind(loc_value(e, a), fmt::format("a name for {}", what), fmt::format("`{}`", shorten(text))));
+    report(diag::wrong_value_kind(loc_value(e, a), fmt::format("a name for {}", what.str()), fmt::format("`{}`", shorten(text))));
     return std::nullopt;
   }
   return std::string(text);
 }
 
-std::optional<ir::Number> Reader::number(const XMLElement* e, const XMLAttribute* a, std::string_view what,
+std::optional<ir::Number> Reader::number(const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
                                          bool non_negative) {
   std::string_view text = trim_xml_space(a->Value());
   Location at = loc_value(e, a);
@@ -24,7 +24,7 @@ std::optional<ir::Number> Reader::number(const XMLElement* e, const XMLAttribute
     if (looks_numeric(text)) {
       report(diag::malformed_number(at, shorten(text)));
     } else {
-      report(diag::wrong_value_kind(at, fmt::format("a number for {}", what), fmt::format("`{}`", shorten(text))));
+      report(diag::wrong_value_kind(at, fmt::format("a number for {}", what.str()), fmt::format("`{}`", shorten(text))));
     }
     return std::nullopt;
   }
@@ -33,18 +33,18 @@ std::optional<ir::Number> Reader::number(const XMLElement* e, const XMLAttribute
   auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n.value);
   (void)ptr;
   if (ec != std::errc()) {
-    report(diag::number_out_of_range(at, what, "representable as a 64-bit floating-point number", shorten(text)));
+    report(diag::number_out_of_range(at, what.str(), "representable as a 64-bit floating-point number", shorten(text)));
     return std::nullopt;
   }
   if (non_negative && n.value < 0) {
-    report(diag::number_out_of_range(at, what, "non-negative", text));
+    report(diag::number_out_of_range(at, what.str(), "non-negative", text));
     return std::nullopt;
   }
   if (n.value == 0) n.value = 0;  // no negative zero in the IR
   return n;
 }
 
-std::optional<ir::Integer> Reader::integer(const XMLElement* e, const XMLAttribute* a, std::string_view what,
+std::optional<ir::Integer> Reader::integer(const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
                                            std::int64_t min, std::int64_t max) {
   std::string_view text = trim_xml_space(a->Value());
   Location at = loc_value(e, a);
@@ -52,12 +52,12 @@ std::optional<ir::Integer> Reader::integer(const XMLElement* e, const XMLAttribu
     if (looks_numeric(text)) {
       report(diag::malformed_number(at, shorten(text)));
     } else {
-      report(diag::wrong_value_kind(at, fmt::format("an integer for {}", what), fmt::format("`{}`", shorten(text))));
+      report(diag::wrong_value_kind(at, fmt::format("an integer for {}", what.str()), fmt::format("`{}`", shorten(text))));
     }
     return std::nullopt;
   }
   if (text.find_first_of(".eE") != std::string_view::npos) {
-    report(diag::expected_integer(at, what, text));
+    report(diag::expected_integer(at, what.str(), text));
     return std::nullopt;
   }
   std::string_view digits = text.front() == '+' ? text.substr(1) : text;
@@ -65,7 +65,7 @@ std::optional<ir::Integer> Reader::integer(const XMLElement* e, const XMLAttribu
   auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n.value);
   (void)ptr;
   if (ec != std::errc() || n.value < min || n.value > max) {
-    report(diag::number_out_of_range(at, what, fmt::format("in {}..{}", min, max), shorten(text)));
+    report(diag::number_out_of_range(at, what.str(), fmt::format("in {}..{}", min, max), shorten(text)));
     return std::nullopt;
   }
   return n;
@@ -98,14 +98,14 @@ std::optional<Value> number_or_name(Reader& r, const XMLElement* e, const XMLAtt
 }  // namespace
 
 std::optional<ir::DecimalValue> Reader::decimal(const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
-                                                std::string_view what) {
+                                                const lexical::What& what) {
   if (a != nullptr) {
     return number_or_name<ir::DecimalValue>(*this, e, a, [&] { return number(e, a, what, false); });
   }
   std::optional<ir::DecimalValue> out;
   one(holder, [&](const XMLElement* v) {
     if (std::string_view(v->Name()) != "decimal") {
-      report(diag::wrong_value_kind(loc(v), fmt::format("a `<decimal>` parameter for {}", what), found(v)));
+      report(diag::wrong_value_kind(loc(v), fmt::format("a `<decimal>` parameter for {}", what.str()), found(v)));
       return false;
     }
     auto ref = param_form(v, ir::ParamType::decimal);
@@ -116,14 +116,14 @@ std::optional<ir::DecimalValue> Reader::decimal(const XMLElement* e, const XMLAt
 }
 
 std::optional<ir::IntegerValue> Reader::integer_value(const XMLElement* e, const XMLAttribute* a,
-                                                      const XMLElement* holder, std::string_view what) {
+                                                      const XMLElement* holder, const lexical::What& what) {
   if (a != nullptr) {
     return number_or_name<ir::IntegerValue>(*this, e, a, [&] { return integer(e, a, what, 0, limits::kMaxPlayerCount); });
   }
   std::optional<ir::IntegerValue> out;
   one(holder, [&](const XMLElement* v) {
     if (std::string_view(v->Name()) != "integer") {
-      report(diag::wrong_value_kind(loc(v), fmt::format("an `<integer>` parameter for {}", what), found(v)));
+      report(diag::wrong_value_kind(loc(v), fmt::format("an `<integer>` parameter for {}", what.str()), found(v)));
       return false;
     }
     auto ref = param_form(v, ir::ParamType::integer);

@@ -1,6 +1,8 @@
 // What a message calls the value being read: a phrase ("a step id") or a
 // keyword, spelled out only when a message is made. Formatting "`:x`" for
-// every value read, as the cursor did, cost 8% of a clean read (issue 16).
+// every value read, as both cursors did, cost 8% of a clean read (issue 16).
+// Both readers use it: the s-expression one for keys, the XML one for
+// attribute and element names.
 #pragma once
 
 #include <string>
@@ -8,7 +10,7 @@
 
 #include <fmt/format.h>
 
-namespace setplay::sexpr {
+namespace setplay::lexical {
 
 class What {
  public:
@@ -17,6 +19,8 @@ class What {
     key,        // "`:x`"
     plain_key,  // ":x"
     value_of,   // "the `x` value"
+    code,       // "`x`" (an XML attribute or element name)
+    element_value_of,  // "the `<x>` value"
   };
   // Implicit: a phrase stands where a What is taken.
   What(std::string_view phrase) : text_(phrase) {}  // NOLINT(google-explicit-constructor)
@@ -29,6 +33,8 @@ class What {
       case Style::key: return fmt::format("`:{}`", text_);
       case Style::plain_key: return fmt::format(":{}", text_);
       case Style::value_of: return fmt::format("the `{}` value", text_);
+      case Style::code: return fmt::format("`{}`", text_);
+      case Style::element_value_of: return fmt::format("the `<{}>` value", text_);
     }
     return std::string(text_);
   }
@@ -38,4 +44,4 @@ class What {
   Style style_ = Style::phrase;
 };
 
-}  // namespace setplay::sexpr
+}  // namespace setplay::lexical
