@@ -33,11 +33,13 @@ int run_decode(int argc, char** argv) {
   auto files = load_binaries(common.paths, sources, diagnostics);
   std::string text;
   if (files) {
+    LibsetplayCheck libsetplay;  // the files are written as one text: their ids are one set
     for (FileId file : *files) {
       ir::Playbook book = read_binary(sources, file, diagnostics);
-      if (sexpr_options->libsetplay) check_libsetplay(book, diagnostics);
+      if (sexpr_options->libsetplay) libsetplay.playbook(book);
       text += write_sexpr(book, *sexpr_options);
     }
+    libsetplay.finish(diagnostics);
   }
   printer.flush(diagnostics, sources);
   if (!files) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -66,44 +67,48 @@ namespace {
 
 bool whole(double v) { return v >= 0 && std::floor(v) == v; }
 
+// The fix-it's note for what the dialect cannot express; null for what it
+// writes so that the library reads it (spelling, layout, `;` comments).
+const char* cannot_express(DiagnosticKind kind) {
+  switch (kind) {
+    case DiagnosticKind::compat_missing_id: return "give the setplay a unique `:id`";
+    case DiagnosticKind::compat_clear: return "write the clearance as `(bto :region R)` or `(dribble R)`";
+    case DiagnosticKind::compat_constant_condition:
+      return "drop the constant condition (no `:condition` always holds) or write a real one";
+    case DiagnosticKind::compat_role_prefix: return "rename one of the roles so that neither name begins with the other";
+    case DiagnosticKind::compat_comment_paren: return "write the comment without parentheses";
+    case DiagnosticKind::compat_point_parameter: return "pass the point as two `decimal` parameters";
+    case DiagnosticKind::compat_step_id_wraps: return "number the steps below 65536";
+    case DiagnosticKind::compat_unsigned_range: return "write a time of at most 4294967295";
+    default: return nullptr;
+  }
+}
+
 }  // namespace
 
-bool check_libsetplay(const ir::Setplay& sp, FileId file, DiagnosticEngine& diagnostics) {
+bool LibsetplayCheck::setplay(const ir::Setplay& sp, FileId file) {
+  if (sp.id) used_ids_.insert(sp.id->value);
   CheckOptions compat;
   compat.compat_libsetplay = true;
   std::vector<Diagnostic> found;
   check_setplay(sp, file, found, compat);
   bool ok = true;
   for (Diagnostic& d : found) {
-    const std::string_view code = d.code();
-    if (code == "SP1306") {
+    if (d.kind == DiagnosticKind::compat_line_comment) {
       d.severity = Severity::note;
       d.message += "; `--dialect libsetplay` drops them";
-      diagnostics.report(std::move(d));
+      held_.push_back(std::move(d));
       continue;
     }
-    std::string how;
-    if (code == "SP1301") {
-      how = "give the setplay a unique `:id`";
-      d.fix(Location{file, {sp.name_range.end, sp.name_range.end}, Precision::column}, " :id 1");
-    } else if (code == "SP1304") {
-      how = "write the clearance as `(bto :region R)` or `(dribble R)`";
-    } else if (code == "SP1305") {
-      how = "drop the constant condition (no `:condition` always holds) or write a real one";
-    } else if (code == "SP1308") {
-      how = "rename one of the roles so that neither name begins with the other";
-    } else if (code == "SP1312") {
-      how = "write the comment without parentheses";
-    } else if (code == "SP1313") {
-      how = "pass the point as two `decimal` parameters";
-    } else if (code == "SP1317") {
-      how = "number the steps below 65536";
-    } else {
-      continue;  // spelling and layout: the dialect writes it so that the library reads it
+    const char* how = cannot_express(d.kind);
+    if (how == nullptr) continue;
+    if (d.kind == DiagnosticKind::compat_missing_id) {
+      d.fix(Location{file, {sp.name_range.end, sp.name_range.end}, Precision::column}, "");  // the id: at finish()
+      missing_ids_.push_back(held_.size());
     }
     d.severity = Severity::error;
-    d.note(Location{}, "`--dialect libsetplay` cannot express this: " + how);
-    diagnostics.report(std::move(d));
+    d.note(Location{}, std::string("`--dialect libsetplay` cannot express this: ") + how);
+    held_.push_back(std::move(d));
     ok = false;
   }
   // Times are unsigned integers in the library; `1e1` it gets as `10`, but 2.5 not at all.
@@ -114,7 +119,7 @@ bool check_libsetplay(const ir::Setplay& sp, FileId file, DiagnosticEngine& diag
                                                 t == &step.wait_time ? ":waitTime" : ":abortTime");
         d.severity = Severity::error;
         d.note(Location{}, "`--dialect libsetplay` cannot express this: round the time to whole seconds");
-        diagnostics.report(std::move(d));
+        held_.push_back(std::move(d));
         ok = false;
       }
     }
@@ -122,9 +127,29 @@ bool check_libsetplay(const ir::Setplay& sp, FileId file, DiagnosticEngine& diag
   return ok;
 }
 
-bool check_libsetplay(const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
+bool LibsetplayCheck::playbook(const ir::Playbook& playbook) {
   bool ok = true;
-  for (const ir::Setplay& sp : playbook.setplays) ok = check_libsetplay(sp, playbook.file, diagnostics) && ok;
+  for (const ir::Setplay& sp : playbook.setplays) ok = setplay(sp, playbook.file) && ok;
+  return ok;
+}
+
+void LibsetplayCheck::finish(DiagnosticEngine& diagnostics) {
+  // The smallest ids from 1 up that no setplay uses (0 the library cannot
+  // invert), one for each setplay without.
+  std::int64_t next = 1;
+  for (std::size_t i : missing_ids_) {
+    while (used_ids_.count(next) != 0) ++next;
+    held_[i].fixits.back().replacement = " :id " + std::to_string(next++);
+  }
+  for (Diagnostic& d : held_) diagnostics.report(std::move(d));
+  held_.clear();
+  missing_ids_.clear();
+}
+
+bool check_libsetplay(const ir::Playbook& playbook, DiagnosticEngine& diagnostics) {
+  LibsetplayCheck check;
+  bool ok = check.playbook(playbook);
+  check.finish(diagnostics);
   return ok;
 }
 

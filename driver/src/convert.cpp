@@ -34,11 +34,13 @@ bool format_inputs(const std::vector<std::string>& paths, const WriterOptions& w
       in.text = out.finish(trailing);
     } else if (in.format == InputFormat::sexpr) {
       SexprStreamWriter out(writer.sexpr);
+      LibsetplayCheck libsetplay;
       trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
         // What the original library cannot express is an error, not a silent change.
-        if (writer.sexpr.libsetplay) check_libsetplay(sp, file, writer_findings);
+        if (writer.sexpr.libsetplay) libsetplay.setplay(sp, file);
         out.setplay(sp);
       }, options);
+      libsetplay.finish(writer_findings);
       in.text = out.finish(trailing);
     } else {
       read_source_each(sources, file, diagnostics, [](ir::Setplay&&) {}, options);
@@ -101,7 +103,9 @@ ConvertResult convert(const std::vector<std::string>& paths, const ConvertOption
     for (const Input& in : inputs.files) check_xml(in.playbook, diagnostics);
   }
   if (!inputs.io_failed && !diagnostics.has_errors() && options.to == Target::sexpr && options.writer.sexpr.libsetplay) {
-    for (const Input& in : inputs.files) check_libsetplay(in.playbook, diagnostics);
+    LibsetplayCheck libsetplay;  // one playbook is written: its ids are one set
+    for (const Input& in : inputs.files) libsetplay.playbook(in.playbook);
+    libsetplay.finish(diagnostics);
   }
   if (inputs.io_failed || diagnostics.has_errors()) {
     result.outcome = finish(inputs.io_failed ? Outcome::io_failed : Outcome::input_errors, diagnostics, files, sources,
