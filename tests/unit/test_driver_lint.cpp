@@ -1,5 +1,6 @@
 // driver::lint without the CLI: a consumer that collects what it is handed.
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,6 +16,16 @@ using namespace setplay;
 namespace {
 
 const std::string kExample = std::string(SETPLAY_EXAMPLES_DIR) + "/fig10-simpleCorner.setplay";
+
+// Fig. 10 as the paper prints it, without the example's `:id 0`: SP1301 under --compat.
+std::string without_id(TempFiles& temp) {
+  std::ifstream in(kExample, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.erase(s.find(" :id 0"), 6);
+  return temp.write("fig10-no-id.setplay", s);
+}
 
 std::size_t count(const std::vector<Diagnostic>& found, DiagnosticKind kind) {
   return static_cast<std::size_t>(
@@ -33,9 +44,9 @@ TEST_CASE("lint reads, checks and reports through a consumer", "[driver]") {
   TempFiles temp;
   const std::string broken = temp.write("broken.setplay", "(setplay :name broken :bogus 1)\n");
   driver::LintOptions options;
-  options.checks.compat_libsetplay = true;  // fig10 has no `:id`: SP1301, a warning
+  options.checks.compat_libsetplay = true;  // no `:id`: SP1301, a warning
   driver::CollectingConsumer collected;
-  driver::LintResult result = driver::lint({kExample, broken}, options, collected);
+  driver::LintResult result = driver::lint({without_id(temp), broken}, options, collected);
 
   CHECK(collected.finished == 1);
   CHECK(collected.summary.files == 2);
@@ -57,21 +68,22 @@ TEST_CASE("lint applies the policy once, to the merged findings", "[driver]") {
   const std::string broken = temp.write("broken.setplay", "(setplay :name broken :bogus 1)\n");
   driver::LintOptions options;
   options.checks.compat_libsetplay = true;
+  const std::string example = without_id(temp);
   SourceManager plain_sources;
-  driver::LintResult plain = driver::lint({kExample, broken}, options, plain_sources);
+  driver::LintResult plain = driver::lint({example, broken}, options, plain_sources);
   REQUIRE(plain.summary.warnings > 0);
 
   SECTION("--werror makes every warning an error") {
     options.policy.warnings_as_errors = true;
     SourceManager sources;
-    driver::LintResult strict = driver::lint({kExample, broken}, options, sources);
+    driver::LintResult strict = driver::lint({example, broken}, options, sources);
     CHECK(strict.summary.warnings == 0);
     CHECK(strict.summary.errors == plain.summary.errors + plain.summary.warnings);
   }
   SECTION("--disable drops a warning") {
     options.policy.disabled = {"SP1301"};
     SourceManager sources;
-    driver::LintResult quiet = driver::lint({kExample, broken}, options, sources);
+    driver::LintResult quiet = driver::lint({example, broken}, options, sources);
     CHECK(count(quiet.diagnostics, DiagnosticKind::compat_missing_id) == 0);
     CHECK(quiet.summary.warnings == plain.summary.warnings - 1);
   }

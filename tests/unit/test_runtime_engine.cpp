@@ -52,15 +52,15 @@ TEST_CASE("Fig. 10 in 2D: S0 10 7 11, then 1 2, then 3 -1, and it finishes", "[r
   }
 }
 
-TEST_CASE("Fig. 11 in MSL: S0 6 5 3, 0 1, 1 2, 2 3, 3 -1, and it finishes", "[runtime][paper]") {
+TEST_CASE("Fig. 11 in MSL: S1 6 5 3 (the paper's S0: the example has `:id 1`), 0 1, 1 2, 2 3, 3 -1, and it finishes", "[runtime][paper]") {
   const ir::Setplay sp = test::load_setplay("fig11-playOnCambadaLeft.setplay");
   const simulate::Scenario sc = test::load_scenario("fig11-playOnCambadaLeft");
   const simulate::Episode ep = simulate::run_episode(sp, sc, {}, {});
   CHECK(ep.outcome == simulate::Outcome::finished);
   CHECK(distinct(ep.sent) ==
-        std::vector<std::string>{"S0 6 5 3", "0 1", "1 -1", "1 2", "2 -1", "2 3", "3 -1", "-1 1"});
+        std::vector<std::string>{"S1 6 5 3", "0 1", "1 -1", "1 2", "2 -1", "2 3", "3 -1", "-1 1"});
   // MSL practice: every message written 3 times.
-  CHECK(std::count(ep.sent.begin(), ep.sent.end(), "S0 6 5 3") == 3);
+  CHECK(std::count(ep.sent.begin(), ep.sent.end(), "S1 6 5 3") == 3);
 }
 
 TEST_CASE("recruitment minimises the total distance, ties to the smaller jersey", "[runtime][recruit]") {
@@ -100,7 +100,7 @@ TEST_CASE("recruitment excludes the goalie and keeps fixed players", "[runtime][
   }
   ep = simulate::run_episode(sp11, sc11, {}, {});
   REQUIRE_FALSE(ep.sent.empty());
-  CHECK(ep.sent.front() == "S0 6 5 3");
+  CHECK(ep.sent.front() == "S1 6 5 3");
 }
 
 namespace {
