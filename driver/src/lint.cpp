@@ -25,12 +25,15 @@ FileFindings lint_file(const SourceManager& sources, FileId file, const CheckOpt
   std::vector<Diagnostic> findings;
   ReadOptions read;
   read.libsetplay_spelling = checks.compat_libsetplay;
-  read_source_each(sources, file, local, [&](ir::Setplay&& sp) {
+  const ir::Comments trailing = read_source_each(sources, file, local, [&](ir::Setplay&& sp) {
     // Setplays the reader could only partly read are skipped; the others
     // in the same file are still checked.
     if (!local.limit_reached()) check_setplay(sp, file, findings, checks);
     result.setplays.push_back(summarize(sp, file));
   }, read);
+  if (checks.compat_libsetplay && result.setplays.empty() && !trailing.empty() && !local.has_errors()) {
+    check_compat_no_setplay(file, sources.file(file).text(), findings);
+  }
   if (!local.limit_reached()) {
     for (Diagnostic& d : findings) local.report(std::move(d));
   }

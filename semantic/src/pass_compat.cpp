@@ -1,10 +1,14 @@
 // `--compat libsetplay`: what the original library cannot load (docs/language.md §12).
+#include <algorithm>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "context.hpp"
+#include "setplay/semantic/check.hpp"
 #include "walk.hpp"
 
 namespace setplay::sema {
@@ -111,7 +115,30 @@ void check_compat(const Context& cx, const ir::Setplay& sp) {
       if (const auto* next = std::get_if<ir::NextStep>(&t.value)) wraps(next->step);
     }
   }
+  // Times are `unsigned int` in the library: past 2^32 - 1 its parse fails
+  // (found by the mutation campaign, tests/compat/regressions/).
+  for (const ir::Step& step : sp.steps) {
+    for (const auto* t : {&step.wait_time, &step.abort_time}) {
+      if (*t && (*t)->value > 4294967295.0) {
+        cx.report(diag::compat_unsigned_range(cx.at((*t)->range), t == &step.wait_time ? ":waitTime" : ":abortTime"));
+      }
+    }
+  }
   ConstructChecker(cx).walk(sp);
 }
 
 }  // namespace setplay::sema
+
+namespace setplay {
+
+void check_compat_no_setplay(FileId file, std::string_view text, std::vector<Diagnostic>& found) {
+  const std::size_t at = text.find(';');
+  if (at == std::string_view::npos) return;
+  const std::size_t end = std::min(text.find('\n', at), text.size());
+  found.push_back(diag::compat_line_comment(
+                      Location{file, {static_cast<std::uint32_t>(at), static_cast<std::uint32_t>(end)}, Precision::column})
+                      .note(Location{}, "the file has no setplay: the original library reads its comments as a setplay "
+                                        "header and fails"));
+}
+
+}  // namespace setplay

@@ -17,10 +17,6 @@
 //   2  setplaytool reports no error and no SP13xx with --compat, the library fails
 //   3  the library loads it, and `--dialect libsetplay` cannot write it, or
 //      writes text the library does not load or reads with another write()
-#include <sys/mman.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -37,8 +33,9 @@
 
 #include <fmt/format.h>
 
+#include "child_runs.hpp"
 #include "ir_generator.hpp"
-#include "lib.h"  // the oracle's library header, from ../shared
+#include "library_load.hpp"
 #include "setplay/backends/libsetplay_writer.hpp"
 #include "setplay/backends/sexpr_writer.hpp"
 #include "setplay/frontend/read.hpp"
@@ -46,67 +43,16 @@
 
 namespace {
 
-// ---------------------------------------------------------------- the library
-
-struct LibraryResult {
-  bool loads = false;
-  std::vector<std::string> writes;
-  std::string failure;  // the class of the first failure
-};
-
-// As the library's manager reads a file: lines joined with no separator,
-// tabs as spaces, setplays parsed until none is left, ids unique.
-LibraryResult library_load(const std::string& text) {
-  namespace lib = fcportugal::setplay;
-  LibraryResult r;
-  std::string joined;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t nl = text.find('\n', start);
-    if (nl == std::string::npos) nl = text.size();
-    joined.append(text, start, nl - start);
-    start = nl + 1;
-  }
-  for (char& c : joined) {
-    if (c == '\t') c = ' ';
-  }
-  std::set<int> ids;
-  try {
-    std::string rest;
-    lib::Setplay* sp = lib::Setplay::parse(joined, rest, true, true, 5);
-    while (sp != nullptr) {
-      if (!ids.insert(sp->id()).second) {
-        r.failure = "DUP";
-        return r;
-      }
-      std::ostringstream w;
-      sp->write(w);
-      r.writes.push_back(w.str());
-      sp = lib::Setplay::parse(rest, rest, true, true, 5);
-    }
-    if (!rest.empty()) {
-      r.failure = "REMAINDER";
-      return r;
-    }
-  } catch (lib::SetplayException& e) {
-    r.failure = std::string("ERR ") + std::string(e.what()).substr(0, 40);
-    return r;
-  } catch (lib::OracleFallOff&) {
-    r.failure = "ERR fall-off";
-    return r;
-  } catch (std::exception& e) {
-    r.failure = std::string("ERR std ") + e.what();
-    return r;
-  }
-  r.loads = !r.writes.empty();
-  if (!r.loads) r.failure = "EMPTY";
-  return r;
-}
+using setplay::compat::library_load;
+using setplay::compat::LibraryResult;
+using setplay::compat::same_writes;
 
 // ---------------------------------------------------------------- setplaytool
 
 struct ToolResult {
   std::string first_error;   // empty when none
+  std::string first_reading_error;  // the first error that is not of meaning (SP10xx): kind 1
+  std::set<std::string> compat;     // the SP13xx codes
   std::string first_compat;  // the first SP13xx code, empty when none
   bool read_clean = false;   // the reader reported no error
   setplay::ir::Playbook book;
@@ -125,6 +71,9 @@ ToolResult tool_check(const std::string& text) {
   setplay::CheckOptions compat;
   compat.compat_libsetplay = true;
   if (r.read_clean) {
+    if (r.book.setplays.empty() && !r.book.trailing_comments.empty()) {
+      setplay::check_compat_no_setplay(file, text, found);
+    }
     for (const auto& sp : r.book.setplays) setplay::check_setplay(sp, file, found, compat);
     std::vector<setplay::SetplaySummary> summaries = setplay::summarize(r.book);
     setplay::DiagnosticEngine set;
@@ -133,9 +82,14 @@ ToolResult tool_check(const std::string& text) {
   }
   for (const auto& d : found) {
     if (d.severity == setplay::Severity::error && r.first_error.empty()) r.first_error = std::string(d.code());
-    if (d.code().substr(0, 4) == "SP13" && r.first_compat.empty()) r.first_compat = std::string(d.code());
+    if (d.severity == setplay::Severity::error && r.first_reading_error.empty() && d.code().substr(0, 4) != "SP10") {
+      r.first_reading_error = std::string(d.code());
+    }
+    if (d.code().substr(0, 4) == "SP13") {
+      if (r.first_compat.empty()) r.first_compat = std::string(d.code());
+      r.compat.insert(std::string(d.code()));
+    }
   }
-  if (r.book.setplays.empty() && r.first_error.empty()) r.first_error = "no setplay";
   return r;
 }
 
@@ -227,13 +181,9 @@ void mutate_once(std::string& t, Rng& rng) {
 
 // ---------------------------------------------------------------- the campaign
 
-struct Shared {  // in shared memory: what a child is at, and the counts
-  std::uint64_t current;
-  std::uint64_t done;
-};
-
 std::string classify(const ToolResult& t, const LibraryResult& o) {
-  return fmt::format("tool={} compat={} lib={}", t.first_error, t.first_compat, o.loads ? "OK" : o.failure);
+  return fmt::format("tool={} compat={} lib={}", t.first_reading_error.empty() ? t.first_error : t.first_reading_error,
+                     t.first_compat, o.loads ? "OK" : o.failure);
 }
 
 struct Campaign {
@@ -241,6 +191,7 @@ struct Campaign {
   std::uint64_t base_seed = 1;
   std::string out_dir;
   std::map<std::string, std::uint64_t> classes;  // with --one: kind + class -> count
+  const setplay::compat::Reporter* reporter = nullptr;  // in a child: where each disagreement goes at once
 
   std::string input(std::uint64_t i) const {
     Rng rng{base_seed * 0x9E3779B97F4A7C15ull + i * 0xBF58476D1CE4E5B9ull + 1};
@@ -251,49 +202,68 @@ struct Campaign {
     return t;
   }
 
-  int report_fd = -1;  // in a child: where each disagreement goes at once
-
-  void record(int kind, const std::string& cls, std::uint64_t i, const std::string& text) {
+  void record(int kind, const std::string& cls, std::uint64_t i, const std::string&) {
     std::string key = fmt::format("kind {}: {}", kind, cls);
-    if (report_fd >= 0) {
-      std::string line = fmt::format("{}\t{}\n", i, key);
-      if (write(report_fd, line.data(), line.size()) < 0) _exit(5);
+    if (reporter != nullptr) {
+      reporter->line(fmt::format("{}\t{}", i, key));
       return;
     }
-    if (classes[key]++ < 3 && !out_dir.empty()) {
-      std::ofstream(fmt::format("{}/kind{}-{}.setplay", out_dir, kind, i), std::ios::binary) << text;
-    }
+    ++classes[key];
   }
 
   void one(std::uint64_t i) { check(i, input(i)); }
 
+  // Which side a crash was in (Reporter::stage): docs/compat.md's classes.
+  enum Stage : std::uint32_t { kLibrary = 1, kTool = 2, kDialect = 3, kLibraryOnOutput = 4 };
+  void stage(Stage s) const {
+    if (reporter != nullptr) reporter->stage(s);
+  }
+
   void check(std::uint64_t i, const std::string& text) {
+    stage(kLibrary);
     LibraryResult o = library_load(text);
+    stage(kTool);
     ToolResult t = tool_check(text);
-    if (o.loads && !t.first_error.empty()) record(1, classify(t, o), i, text);
+    if (o.loads && !t.first_reading_error.empty()) record(1, classify(t, o), i, text);
     if (t.first_error.empty() && t.first_compat.empty() && !o.loads) record(2, classify(t, o), i, text);
-    if (o.loads && t.read_clean) {
-      setplay::DiagnosticEngine d;
-      bool ok = setplay::check_libsetplay(t.book, d);
-      if (!ok) {
-        std::string code;
-        for (const auto& x : d.diagnostics()) {
-          if (x.severity == setplay::Severity::error) {
-            code = std::string(x.code());
-            break;
-          }
-        }
-        record(3, "dialect refuses " + code, i, text);
-      } else {
-        setplay::SexprWriteOptions w;
-        w.libsetplay = true;
-        LibraryResult back = library_load(setplay::write_sexpr(t.book, w));
-        if (!back.loads) {
-          record(3, "dialect output does not load: " + back.failure, i, text);
-        } else if (back.writes != o.writes) {
-          record(3, "dialect output read differently", i, text);
+    if (!t.read_clean) return;
+    stage(kDialect);
+    setplay::DiagnosticEngine d;
+    const bool ok = setplay::check_libsetplay(t.book, d);
+    // Where the library misreads the input, the dialect refuses (SP1308, SP1317)
+    // or writes setplaytool's reading (SP1310): as libsetplay_check holds it.
+    const bool prefix = t.compat.count("SP1308") != 0, wraps = t.compat.count("SP1317") != 0;
+    const bool joins = t.compat.count("SP1310") != 0;
+    if (prefix || wraps) {
+      if (ok) record(3, "dialect writes a file the library misreads", i, text);
+      return;
+    }
+    if (!ok) {
+      if (!o.loads) return;
+      std::string code;
+      for (const auto& x : d.diagnostics()) {
+        if (x.severity == setplay::Severity::error) {
+          code = std::string(x.code());
+          break;
         }
       }
+      record(3, "dialect refuses " + code, i, text);
+      return;
+    }
+    setplay::SexprWriteOptions w;
+    w.libsetplay = true;
+    const std::string out = setplay::write_sexpr(t.book, w);
+    stage(kLibraryOnOutput);
+    LibraryResult back = library_load(out);
+    // With a join the library's reading is not setplaytool's: the output must
+    // load where setplaytool's reading has no error.
+    if (!back.loads && ((o.loads && !joins) || t.first_error.empty())) {
+      record(3, "dialect output does not load: " + back.failure, i, text);
+    } else if (back.loads && joins) {
+      stage(kTool);
+      if (tool_check(out).compat.count("SP1310") != 0) record(3, "dialect output still joins lines", i, text);
+    } else if (o.loads && !joins && !same_writes(back.writes, o.writes)) {
+      record(3, "dialect output read differently", i, text);
     }
   }
 };
@@ -350,62 +320,42 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  auto* shared = static_cast<Shared*>(
-      mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
-  int pipe_fd[2];
-  constexpr std::uint64_t kBatch = 5000;
+  // A million inputs: children of 20,000 each (a fork and a batch of the
+  // library's leaks each), every disagreement a line through the pipe.
+  constexpr std::uint64_t kBatch = 20000;
   std::map<std::string, std::uint64_t> totals;
   std::uint64_t crashes = 0;
-  std::uint64_t next = 0, reported = 0;
-  while (next < inputs) {
-    const std::uint64_t end = std::min(inputs, next + kBatch);
-    shared->current = next;
-    if (pipe(pipe_fd) != 0) return 3;
-    pid_t child = fork();
-    if (child == 0) {
-      close(pipe_fd[0]);
-      // The library reports its parse failures on stderr: a million of them.
-      if (std::freopen("/dev/null", "w", stderr) == nullptr) _exit(4);
-      c.report_fd = pipe_fd[1];
-      for (std::uint64_t i = next; i < end; ++i) {
-        shared->current = i;
-        c.one(i);
-      }
-      _exit(0);
+  auto keep = [&](const std::string& name, std::uint64_t i) {
+    if (!c.out_dir.empty()) std::ofstream(fmt::format("{}/{}", c.out_dir, name), std::ios::binary) << c.input(i);
+  };
+  auto on_line = [&](const std::string& line) {  // "INDEX<TAB>kind K: class"
+    const std::size_t tab = line.find('\t');
+    if (tab == std::string::npos) return;
+    const std::uint64_t i = std::strtoull(line.c_str(), nullptr, 10);
+    const std::string key = line.substr(tab + 1);
+    if (totals[key]++ < 3) keep(fmt::format("kind{}-{}.setplay", key.substr(5, 1), i), i);
+  };
+  auto on_crash = [&](const setplay::compat::Crash& crash) {
+    // The library crashed, or a sanitizer stopped the child: the input is kept.
+    static const char* kStages[] = {"before the check", "in the library", "in setplaytool", "in the dialect",
+                                    "in the library, reading the dialect's output"};
+    ++crashes;
+    const std::string key =
+        crash.alone ? fmt::format("crash {} (wait status {})", kStages[std::min<std::uint32_t>(crash.stage, 4)], crash.status)
+                    : "crash only after other inputs in the same process (alone, it runs to the end)";
+    if (totals[key]++ < 3) keep(fmt::format("crash-{}.setplay", crash.input), crash.input);
+  };
+  auto each = [&](std::uint64_t i, const setplay::compat::Reporter& r) {
+    if (i % 100000 == 0 && i > 0) {  // progress: std::cerr is silenced in a child
+      const std::string line = fmt::format("libsetplay_diff: {} inputs\n", i);
+      if (write(2, line.data(), line.size()) < 0) _exit(5);
     }
-    close(pipe_fd[1]);
-    // One line a disagreement, as it happens: what a crashed child found is kept.
-    std::string report;
-    char buf[4096];
-    for (ssize_t n; (n = read(pipe_fd[0], buf, sizeof buf)) > 0;) report.append(buf, static_cast<std::size_t>(n));
-    close(pipe_fd[0]);
-    int status = 0;
-    waitpid(child, &status, 0);
-    std::istringstream lines(report);
-    for (std::string line; std::getline(lines, line);) {
-      auto tab = line.find('\t');
-      if (tab == std::string::npos) continue;
-      const std::uint64_t i = std::strtoull(line.c_str(), nullptr, 10);
-      const std::string key = line.substr(tab + 1);
-      if (totals[key]++ < 3 && !c.out_dir.empty()) {
-        std::string kind = key.substr(5, 1);
-        std::ofstream(fmt::format("{}/kind{}-{}.setplay", c.out_dir, kind, i), std::ios::binary) << c.input(i);
-      }
-    }
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-      next = end;
-    } else {
-      // The child died at input `current` (the library crashed, or a sanitizer
-      // stopped it): that input is kept, and the run goes on after it.
-      const std::uint64_t at = shared->current;
-      ++crashes;
-      ++totals[fmt::format("crash (exit status {})", status)];
-      if (!c.out_dir.empty()) std::ofstream(fmt::format("{}/crash-{}.setplay", c.out_dir, at), std::ios::binary) << c.input(at);
-      next = at + 1;
-    }
-    shared->done = next;
-    if (next / 100000 != reported / 100000) std::cerr << "libsetplay_diff: " << next << " inputs\n";
-    reported = next;
+    c.reporter = &r;
+    c.one(i);
+  };
+  if (!setplay::compat::run_in_children(inputs, kBatch, each, on_line, on_crash)) {
+    std::cerr << "libsetplay_diff: cannot start a child process\n";
+    return 3;
   }
   std::uint64_t disagreements = 0;
   for (const auto& [k, n] : totals) {

@@ -18,7 +18,8 @@ generator (setplay_irgen_dump, seeds S..S+N-1). For each file:
   3. the oracle loads it  =>  `fmt --dialect libsetplay` succeeds, and its output
      loads in the oracle with the same WRITE lines (the library's write());
      whenever `fmt --dialect libsetplay` succeeds on a file `lint` accepts
-     (fmt needs only a readable file), its output loads.
+     (fmt needs only a readable file), its output loads. Where the library
+     misreads the input (SP1308, SP1310, SP1317), see check 3 below.
 
 With --rules, every SP13xx section's failing example must fail in the oracle
 and its passing example must load there (kind R). A section that says
@@ -127,13 +128,6 @@ def misreadings(rules_md):
     return found
 
 
-def no_setplay(path):
-    """A file of `;` comments alone. Lines end at \n only, as for the reader:
-    a carriage return inside a comment does not end it."""
-    with open(path, encoding="utf-8", errors="replace", newline="") as f:
-        return all(line.lstrip().startswith(";") or not line.strip() for line in f.read().split("\n"))
-
-
 def lint_batch(tool, options, paths):
     """{path: [diagnostic]} for a batch of files (one tool run per LINT_BATCH files)."""
     found = {p: [] for p in paths}
@@ -168,6 +162,13 @@ def fmt_dialect(tool, path, out_path):
     with open(out_path, "wb") as f:
         f.write(p.stdout)
     return p.returncode == 0, p.stderr.decode("utf-8", "replace")
+
+
+def same_writes(a, b):
+    """The library prints a negative zero as `-0`; setplaytool reads `-0` as 0."""
+    def norm(lines):
+        return [re.sub(r" -0(?=[ )]|$)", " 0", w) for w in lines]
+    return a == b or norm(a) == norm(b)
 
 
 def describe(diags):
@@ -238,26 +239,33 @@ def main():
             flagged = [d for d in compat[p] if d.get("severity") == "error" or str(d.get("code", "")).startswith("SP13")]
             if not flagged:
                 clean.append(p)
-                # Left (docs/compat.md): a file of `;` comments alone has no setplay for
-                # SP1306 to be reported on; the library reports a remainder.
-                if "2" in args.checks and not verdicts[p][0] and not no_setplay(p):
+                if "2" in args.checks and not verdicts[p][0]:
                     disagree(2, p, f"lint --compat libsetplay is clean, the oracle: {verdicts[p][2]}")
 
         if "3" in args.checks:
-            # Where the library silently misreads the input (role prefixes, joined
-            # lines, 16-bit step ids), its write() is not setplaytool's meaning: the
-            # dialect refuses or writes setplaytool's reading, on purpose.
-            misread_codes = ("SP1308", "SP1310", "SP1317")
-
-            def misread(p):
-                return any(d.get("code") in misread_codes for d in compat[p])
+            # Where the library silently misreads the input, its write() is not
+            # setplaytool's meaning, so the output is held to what the dialect
+            # promises instead: a role that prefixes another (SP1308) and a step
+            # id above 65535 (SP1317) it refuses with that code; tokens the
+            # library would join across a line break (SP1310) it writes apart,
+            # so that the output loads and has no join left.
+            def codes(p):
+                return {d.get("code") for d in compat[p]}
 
             def one(p):
                 out = p[:-len(".setplay")] + ".libsetplay"
                 ok, err = fmt_dialect(tool, p, out)
                 return p, out, ok, err
+            joined = []
             with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-                for p, out, ok, err in pool.map(one, [q for q in paths if not misread(q)]):
+                for p, out, ok, err in pool.map(one, paths):
+                    refused = codes(p) & {"SP1308", "SP1317"}
+                    if refused:
+                        if ok:
+                            disagree(3, p, f"fmt --dialect libsetplay writes a file the library misreads ({refused})")
+                        elif not all(f"[{c}]" in err for c in refused):
+                            disagree(3, p, f"fmt --dialect libsetplay refuses it without {refused}: {err[:300]}")
+                        continue
                     if not ok:
                         # `(ptVar)` in :parameters loads in the oracle but crashes the
                         # library at run time (its README): refused on purpose.
@@ -266,11 +274,21 @@ def main():
                         continue
                     loaded, writes, failure = oracle.run(out)
                     lint_errors = any(d.get("severity") == "error" for d in plain[p])
-                    if not loaded and (verdicts[p][0] or not lint_errors):
+                    joins = "SP1310" in codes(p)
+                    # With a join the library's reading is not setplaytool's: the output
+                    # must load where setplaytool's reading has no error.
+                    if not loaded and ((verdicts[p][0] and not joins) or not lint_errors):
                         disagree(3, p, f"fmt --dialect libsetplay output does not load: {failure}")
-                    elif verdicts[p][0] and writes != verdicts[p][1]:
+                    elif joins:
+                        joined.append((p, out))
+                    elif verdicts[p][0] and not same_writes(writes, verdicts[p][1]):
                         disagree(3, p, "the library's write() of fmt --dialect libsetplay output differs from "
                                        "its write() of the input")
+            if joined:
+                again = lint_batch(tool, ["--compat", "libsetplay"], [out for _, out in joined])
+                for p, out in joined:
+                    if any(d.get("code") == "SP1310" for d in again[out]):
+                        disagree(3, p, "fmt --dialect libsetplay output still has tokens the library joins (SP1310)")
         print(f"files {len(paths)}, oracle loads {len(loads)}, compat-clean {len(clean)}, "
               f"disagreements {len(disagreements)} (kind 1: {disagreements.count(1)}, kind 2: "
               f"{disagreements.count(2)}, kind 3: {disagreements.count(3)}, rules pages: {disagreements.count('R')})")

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "setplay/diagnostics/engine.hpp"
@@ -32,6 +33,12 @@ void check(const ir::Playbook& playbook, DiagnosticEngine& diagnostics, const Ch
 // reader's handler calls (read_source_each), so that no playbook is kept.
 void check_setplay(const ir::Setplay& sp, FileId file, std::vector<Diagnostic>& found,
                    const CheckOptions& options = {});
+
+// `--compat libsetplay` on a file that holds `;` comments and no setplay
+// (`text`, which then has only blanks and comments): the original library
+// fails on it ("Invalid Setplay header"), so SP1306 is reported at the first
+// comment. A file of blanks alone it loads, and gets nothing.
+void check_compat_no_setplay(FileId file, std::string_view text, std::vector<Diagnostic>& found);
 
 // What the playbook-wide checks need to know of one setplay.
 struct SetplaySummary {
