@@ -42,9 +42,14 @@ if(EXISTS ${SETPLAY_ORACLE_DIR}/src/lib.h)
   # The campaign's findings that hold now (regressions/left/ holds those left,
   # docs/compat.md): checked with the rest.
   file(GLOB compat_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.setplay)
+  # 10,000 generated playbooks in two halves, which `ctest -j2` runs side by side.
   add_test(NAME compat/oracle-differential-generated
-           COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated --generated 10000
+           COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated --generated 5000
                    ${SETPLAY_CORPUS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cases ${compat_regressions}
                    --must-write ${PROJECT_SOURCE_DIR}/examples)
-  set_tests_properties(compat/oracle-differential-generated PROPERTIES TIMEOUT 900)
+  add_test(NAME compat/oracle-differential-generated-2
+           COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated-2 --generated 5000
+                   --first-seed 5001)
+  set_tests_properties(compat/oracle-differential-generated compat/oracle-differential-generated-2
+                       PROPERTIES TIMEOUT 900)
 endif()

@@ -100,7 +100,9 @@ int run_child(std::uint64_t begin, std::uint64_t end, ChildState* state, Each& e
 
 // each(i, reporter) for i in [0, count), `batch` inputs a child; on_line(text)
 // for each line the children report, in order; on_crash(Crash) for an input
-// a child died on. Returns false when the children cannot be started.
+// a child died on, which returns true to have that input run alone once more
+// (the caller has learnt what to do without the side that crashed), false to
+// go on after it. Returns false when the children cannot be started.
 template <typename Each, typename OnLine, typename OnCrash>
 bool run_in_children(std::uint64_t count, std::uint64_t batch, Each each, OnLine on_line, OnCrash on_crash) {
   auto* state = static_cast<ChildState*>(
@@ -126,7 +128,13 @@ bool run_in_children(std::uint64_t count, std::uint64_t batch, Each each, OnLine
         crash.stage = state->stage;
       }
     }
-    on_crash(crash);
+    // A crash that was not alone has had its verdict from the fresh child.
+    for (int retries = 0; on_crash(crash) && crash.alone && retries < 4; ++retries) {
+      const int again = detail::run_child(crash.input, crash.input + 1, state, each, on_line);
+      if (again == -1) return false;
+      if (ok(again)) break;
+      crash = Crash{crash.input, again, state->stage, true};
+    }
     next = crash.input + 1;
   }
   munmap(state, sizeof(ChildState));

@@ -29,6 +29,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -90,13 +92,33 @@ std::string describe(const std::vector<setplay::Diagnostic>& ds) {
   return out;
 }
 
+// Which side of the check a child is at (Reporter::stage), and which reading
+// of the library crashed on a file before: that reading is then a failure
+// to load, and the rest of the check goes on (the library's own crashes are
+// its business; under ASan they stop the child).
+enum Stage : std::uint32_t { kLibrary = 1, kLint = 2, kFormat = 3, kLibraryOnOutput = 4 };
+struct LibraryCrashes {
+  bool on_input = false;
+  bool on_output = false;
+};
+
+LibraryResult load_unless_crashed(const std::string& text, bool crashed) {
+  if (!crashed) return library_load(text);
+  LibraryResult r;
+  r.failure = "CRASH (the library's parser crashed on it)";
+  return r;
+}
+
 // The disagreements of one file, each as "KIND<TAB>why".
-std::vector<std::string> check(const std::string& path, bool must_write, const std::string& scratch) {
+std::vector<std::string> check(const std::string& path, bool must_write, const std::string& scratch,
+                               const setplay::compat::Reporter& at, LibraryCrashes crashed) {
   using setplay::DiagnosticKind;
   using setplay::Severity;
   std::vector<std::string> found;
   const std::string text = read_text(path);
-  const LibraryResult o = library_load(text);
+  at.stage(kLibrary);
+  const LibraryResult o = load_unless_crashed(text, crashed.on_input);
+  at.stage(kLint);
   const auto plain = lint(path, false);
   const auto compat = lint(path, true);
 
@@ -122,6 +144,7 @@ std::vector<std::string> check(const std::string& path, bool must_write, const s
   options.writer.sexpr.libsetplay = true;
   setplay::SourceManager sources;
   Collecting said;
+  at.stage(kFormat);
   auto formatted = setplay::driver::format({path}, options, sources, said);
   if (prefix || wraps) {
     if (formatted.outcome == setplay::driver::Outcome::ok) {
@@ -146,7 +169,9 @@ std::vector<std::string> check(const std::string& path, bool must_write, const s
   }
   std::string out;
   for (const auto& in : formatted.files) out += in.text;
-  const LibraryResult back = library_load(out);
+  at.stage(kLibraryOnOutput);
+  const LibraryResult back = load_unless_crashed(out, crashed.on_output);
+  at.stage(kLint);
   const bool lint_errors = std::any_of(plain.begin(), plain.end(),
                                        [](const setplay::Diagnostic& d) { return d.severity == Severity::error; });
   // With a join the library's reading is not setplaytool's: the output must
@@ -178,6 +203,12 @@ void collect(const std::string& root, bool must_write, std::vector<Case>& cases)
 }
 
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// The library's parser is not instrumented, and it crashes on some inputs
+// (its README): a plain SIGSEGV ends the child, without a report per crash.
+extern "C" const char* __asan_default_options() { return "handle_segv=0"; }
+#endif
 
 int main(int argc, char** argv) {
   std::vector<Case> cases;
@@ -221,20 +252,40 @@ int main(int argc, char** argv) {
   }
 
   std::uint64_t disagreements[4] = {0, 0, 0, 0}, crashes = 0;
+  std::set<std::string> seen;  // a file run again after a crash says again what it said before
   auto on_line = [&](const std::string& line) {  // "INDEX<TAB>KIND<TAB>why"
+    if (!seen.insert(line).second) return;
     const std::size_t tab = line.find('\t');
     const std::size_t i = std::strtoull(line.c_str(), nullptr, 10);
     const int kind = line[tab + 1] - '0';
     ++disagreements[kind];
     std::cout << "DISAGREE " << kind << ": " << cases[i].origin << ": " << line.substr(tab + 3) << '\n';
   };
+  std::map<std::uint64_t, LibraryCrashes> library_crashes;
+  std::uint64_t library_crashed = 0;
   auto on_crash = [&](const setplay::compat::Crash& crash) {
-    ++crashes;
-    std::cout << "CRASH: " << cases[crash.input].origin << ": the check died (wait status " << crash.status
-              << (crash.alone ? "" : ", and not when run alone") << ")\n";
+    if (!crash.alone) return false;  // the fresh child ran it to the end
+    LibraryCrashes& c = library_crashes[crash.input];
+    if (crash.stage == kLibrary && !c.on_input) {
+      c.on_input = true;
+      ++library_crashed;
+      return true;  // again, with the library's reading a failure
+    }
+    if (crash.stage == kLibraryOnOutput && !c.on_output) {
+      c.on_output = true;
+      return true;
+    }
+    ++crashes;  // setplaytool's side crashed: a failure of the test
+    std::cout << "CRASH: " << cases[crash.input].origin << ": the check died in stage " << crash.stage
+              << " (wait status " << crash.status << ")\n";
+    return false;
   };
   auto each = [&](std::uint64_t i, const setplay::compat::Reporter& report) {
-    for (const std::string& d : check(cases[i].path, cases[i].must_write, work + "/out-" + std::to_string(i) + ".setplay")) report.line(std::to_string(i) + '\t' + d);
+    const auto c = library_crashes.find(i);
+    for (const std::string& d : check(cases[i].path, cases[i].must_write, work + "/out-" + std::to_string(i) + ".setplay",
+                                      report, c == library_crashes.end() ? LibraryCrashes{} : c->second)) {
+      report.line(std::to_string(i) + '\t' + d);
+    }
   };
   if (!setplay::compat::run_in_children(cases.size(), 2000, each, on_line, on_crash)) {
     std::cerr << "libsetplay_check: cannot start a child process\n";
@@ -242,6 +293,7 @@ int main(int argc, char** argv) {
   }
   const std::uint64_t total = disagreements[1] + disagreements[2] + disagreements[3] + crashes;
   std::cout << "files " << cases.size() << ", disagreements " << total << " (kind 1: " << disagreements[1]
-            << ", kind 2: " << disagreements[2] << ", kind 3: " << disagreements[3] << ", crashes: " << crashes << ")\n";
+            << ", kind 2: " << disagreements[2] << ", kind 3: " << disagreements[3] << ", crashes of the check: " << crashes
+            << "); the library's parser crashed on " << library_crashed << " of them (as not loading)\n";
   return total == 0 ? 0 : 1;
 }

@@ -344,6 +344,7 @@ int main(int argc, char** argv) {
         crash.alone ? fmt::format("crash {} (wait status {})", kStages[std::min<std::uint32_t>(crash.stage, 4)], crash.status)
                     : "crash only after other inputs in the same process (alone, it runs to the end)";
     if (totals[key]++ < 3) keep(fmt::format("crash-{}.setplay", crash.input), crash.input);
+    return false;  // a crash is its own class: the input is not run again
   };
   auto each = [&](std::uint64_t i, const setplay::compat::Reporter& r) {
     if (i % 100000 == 0 && i > 0) {  // progress: std::cerr is silenced in a child
