@@ -42,11 +42,20 @@ if(EXISTS ${SETPLAY_ORACLE_DIR}/src/lib.h)
   # The campaign's findings that hold now (regressions/left/ holds those left,
   # docs/compat.md): checked with the rest.
   file(GLOB compat_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.setplay)
+  # The examples `--dialect libsetplay` must write, all but four that use what the
+  # library cannot express (docs/compat.md): `)` in `:comment`, `(clear)`, `(true)`
+  # / `(false)`, `(ptVar)` in `:parameters`; those it refuses, and are checked as
+  # any other file.
+  file(GLOB compat_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.setplay)
+  set(compat_refused corner-near-post defend-opp-corner freekick-parametric playon-corner-hold)
+  list(TRANSFORM compat_refused PREPEND ${PROJECT_SOURCE_DIR}/examples/)
+  list(TRANSFORM compat_refused APPEND .setplay)
+  list(REMOVE_ITEM compat_examples ${compat_refused})
   # 10,000 generated playbooks in two halves, which `ctest -j2` runs side by side.
   add_test(NAME compat/oracle-differential-generated
            COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated --generated 5000
-                   ${SETPLAY_CORPUS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cases ${compat_regressions}
-                   --must-write ${PROJECT_SOURCE_DIR}/examples)
+                   ${SETPLAY_CORPUS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cases ${compat_regressions} ${compat_refused}
+                   --must-write ${compat_examples})
   add_test(NAME compat/oracle-differential-generated-2
            COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated-2 --generated 5000
                    --first-seed 5001)
