@@ -42,12 +42,12 @@ if(EXISTS ${SETPLAY_ORACLE_DIR}/src/lib.h)
   # The campaign's findings that hold now (regressions/left/ holds those left,
   # docs/compat.md): checked with the rest.
   file(GLOB compat_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.setplay)
-  # The examples `--dialect libsetplay` must write, all but four that use what the
+  # The examples `--dialect libsetplay` must write, all but three that use what the
   # library cannot express (docs/compat.md): `)` in `:comment`, `(clear)`, `(true)`
   # / `(false)`, `(ptVar)` in `:parameters`; those it refuses, and are checked as
   # any other file.
   file(GLOB compat_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.setplay)
-  set(compat_refused corner-near-post defend-opp-corner freekick-parametric playon-corner-hold)
+  set(compat_refused defend-opp-corner freekick-parametric playon-corner-hold)
   list(TRANSFORM compat_refused PREPEND ${PROJECT_SOURCE_DIR}/examples/)
   list(TRANSFORM compat_refused APPEND .setplay)
   list(REMOVE_ITEM compat_examples ${compat_refused})
