@@ -7,6 +7,7 @@
 #include <functional>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -22,6 +23,9 @@ namespace setplay::cli {
 
 namespace {
 
+// An option left at its default (a value no user can mean).
+constexpr int kUnset = std::numeric_limits<int>::min();
+
 struct VerifyOptions {
   std::string setplay, loss = "drop", format = "text";
   long depth = 1000000;
@@ -30,7 +34,7 @@ struct VerifyOptions {
   int repeat = 2, handover = 10;
   std::string tick = "auto";
   std::string interval = "auto";  // the interval clock's G (docs/verification.md), or off
-  int interval_above = -1;        // ages compared with more ticks than this are coarse (-1: auto)
+  int interval_above = kUnset;    // ages compared with more ticks than this are coarse (kUnset: 40)
   int saturate = 0;               // the saturating clock's top (0: off)
   std::string trail_dir;  // where each violation's trail file goes (empty: none)
 };
@@ -91,6 +95,7 @@ struct SetplayResult {
   std::string file, setplay, location;
   int tick = 1;
   int interval = 1;  // G of the interval clock, 1: exact
+  int saturate = 0;  // E of the saturating clock, 0: off (it replaces the interval clock)
   std::vector<Outcome> outcomes;
 };
 
@@ -262,6 +267,7 @@ void print_text(const std::vector<SetplayResult>& results, const VerifyOptions& 
     std::cout << fmt::format("{}:{}: setplay `{}`, loss {}, {} copies, hand-over {} time units, 1 tick = {} time unit{}{}\n",
                              r.file, r.location, r.setplay, o.loss, o.repeat, o.handover, r.tick, r.tick == 1 ? "" : "s",
                              r.tick != 1      ? " (times rounded up: --tick 1 for exact time)"
+                             : r.saturate > 0 ? fmt::format(" (the saturating clock, E = {}: sound; violations replayed in the engine)", r.saturate)
                              : r.interval > 1 ? fmt::format(" (the interval clock, G = {}: sound; violations replayed in the engine)", r.interval)
                                               : std::string(" (exact)"));
     for (const Outcome& out : r.outcomes) {
@@ -316,6 +322,7 @@ void print_json(const std::vector<SetplayResult>& results, const VerifyOptions& 
                         {"setplay", r.setplay},
                         {"tick", r.tick},
                         {"interval", r.interval},
+                        {"saturate", r.saturate},
                         {"properties", std::move(properties)}});
   }
   Json document = {{"version", 1},
@@ -398,6 +405,10 @@ int run_verify(int argc, char** argv) {
     std::cerr << "setplaytool verify: error: --format must be text, json or sarif\n";
     return kUsageOrIo;
   }
+  if ((o.interval_above != kUnset && o.interval_above < 0) || o.saturate < 0) {
+    std::cerr << "setplaytool verify: error: --interval-above and --saturate must not be negative\n";
+    return kUsageOrIo;
+  }
   if (o.depth < 1 || o.repeat < 1 || o.repeat > 20 || o.handover < 0 || o.handover > 100 || !(o.time_limit > 0) ||
       o.memory_mb < 16) {
     std::cerr << "setplaytool verify: error: --depth, --time-limit must be positive, --repeat 1..20, --handover 0..100, --memory at least 16\n";
@@ -465,7 +476,7 @@ int run_verify(int argc, char** argv) {
     popts.handover = o.handover;
     popts.tick = fixed_tick > 0 ? fixed_tick : 1;
     popts.interval = fixed_interval > 0 ? fixed_interval : auto_interval(entry.setplay, loss, o.handover);
-    popts.interval_above = o.interval_above >= 0 ? o.interval_above : kIntervalAbove;
+    popts.interval_above = o.interval_above != kUnset ? o.interval_above : kIntervalAbove;
     popts.saturate_at = o.saturate;
     const std::string model = model_text(input, entry, popts);
     const PromelaLayout layout = promela_layout(entry.setplay, popts);
@@ -481,7 +492,9 @@ int run_verify(int argc, char** argv) {
     result.file = input.sources.file(entry.file).path();
     result.setplay = entry.setplay.name;
     result.tick = popts.tick;
-    result.interval = popts.interval;
+    // The model's clock as written: a saturating clock uses no interval (granule 1).
+    result.saturate = popts.saturate_at;
+    result.interval = popts.saturate_at > 0 ? 1 : popts.interval;
     result.location = line_col(input.sources, entry.file, entry.setplay.range);
     const std::string root = fmt::format("{}/sp{}", temp.path(), i);
     std::filesystem::create_directory(root);

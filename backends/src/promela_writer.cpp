@@ -680,6 +680,10 @@ class Writer {
         // everything but a start, unless a delayed copy could find it
         // running) gets it without a choice: the copy's other fates change
         // nothing but the trace and `uncoop`, which only makes liveness hold.
+        // An idle receiver's phase cannot change before it hears this copy:
+        // only step 0's lead says `START`, and its outbox says every copy of it
+        // before any later message, so no other robot can be a speaker (it
+        // must first hear such a message) while a `START` is still delivered.
         line(fmt::format("        if :: phase[{0}] == FIN || phase[{0}] == ABT || (phase[{0}] == RUN && sa[{1}] == START) || (LOSS < 3 && phase[{0}] == IDLE && sa[{1}] != START) ->", r, s));
         line(fmt::format("           {}; {}0\\n\", cycle, sa[{}], sb[{}])  /* ignored whatever its fate */", send, trace, s, s));
         line("        :: else ->");

@@ -219,6 +219,9 @@ def abstractions(tool):
                 (setplay,) = json.loads(r.stdout)["setplays"]
                 if setplay["interval"] == 1 and clock[0] == "--interval":
                     failures.append(f"{path.name}: --interval 3 gave the exact clock")
+                if clock[0] == "--saturate" and (setplay["saturate"], setplay["interval"]) != (1, 1):
+                    failures.append(f"{path.name}: --saturate 1 reported as saturate {setplay['saturate']}, "
+                                    f"interval {setplay['interval']}")
                 got = {p["name"]: p for p in setplay["properties"]}
                 for prop in PROPERTIES:
                     exact = expected.get(prop, "proved")
@@ -286,7 +289,9 @@ def cli(tool):
     failures = []
     fig10 = EXAMPLES / "fig10-simpleCorner.setplay"
     for args, message in [(["--loss", "lots"], "--loss must be"), (["--format", "xml"], "--format must be"),
-                          (["--tick", "0"], "--tick must be"), (["--setplay", "nope"], "no setplay named")]:
+                          (["--tick", "0"], "--tick must be"), (["--setplay", "nope"], "no setplay named"),
+                          (["--interval-above", "-1"], "must not be negative"),
+                          (["--saturate", "-2"], "must not be negative")]:
         r = run([tool, "verify", *args, fig10])
         if r.returncode not in (1, 2) or message not in r.stderr:
             failures.append(f"verify {' '.join(args)}: exit {r.returncode}, stderr {r.stderr!r}")
