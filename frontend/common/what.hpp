@@ -26,6 +26,9 @@ class What {
   What(std::string_view phrase) : text_(phrase) {}  // NOLINT(google-explicit-constructor)
   What(const char* phrase) : text_(phrase) {}       // NOLINT(google-explicit-constructor)
   What(std::string_view text, Style style) : text_(text), style_(style) {}
+  // A What only views its text, so it is passed down a call and never kept;
+  // a temporary string would leave it dangling.
+  What(std::string&&) = delete;
 
   std::string str() const {
     switch (style_) {
