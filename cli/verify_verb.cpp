@@ -52,6 +52,18 @@ bool exact_fits(const ir::Setplay& setplay, int loss, int handover) {
   return loss == 0 || promela_auto_tick(setplay, handover, kExactLargest) == 1;
 }
 
+// A word option's number (`--tick 3`, `--interval 5`): the value when the
+// whole text is one from 1 to `max`, else 0.
+int whole_number_in(const std::string& text, int max) {
+  try {
+    std::size_t used = 0;
+    const int n = std::stoi(text, &used);
+    return used == text.size() && n >= 1 && n <= max ? n : 0;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 // `--interval auto`: the exact clock whenever it fits, else the interval
 // clock (an over-approximation: its proofs hold, its violations are replayed
 // in the engine before they are reported, docs/verification.md).
@@ -418,28 +430,16 @@ int run_verify(int argc, char** argv) {
   if (o.interval == "off") {
     fixed_interval = 1;
   } else if (o.interval != "auto") {
-    try {
-      std::size_t used = 0;
-      fixed_interval = std::stoi(o.interval, &used);
-      if (used != o.interval.size()) fixed_interval = 0;
-    } catch (const std::exception&) {
-      fixed_interval = 0;
-    }
-    if (fixed_interval < 1 || fixed_interval > 1000) {
+    fixed_interval = whole_number_in(o.interval, 1000);
+    if (fixed_interval == 0) {
       std::cerr << "setplaytool verify: error: --interval must be auto, off or a whole number from 1 to 1000\n";
       return kUsageOrIo;
     }
   }
   int fixed_tick = 0;
   if (o.tick != "auto") {
-    try {
-      std::size_t used = 0;
-      fixed_tick = std::stoi(o.tick, &used);
-      if (used != o.tick.size()) fixed_tick = 0;
-    } catch (const std::exception&) {
-      fixed_tick = 0;
-    }
-    if (fixed_tick < 1 || fixed_tick > 10000) {
+    fixed_tick = whole_number_in(o.tick, 10000);
+    if (fixed_tick == 0) {
       std::cerr << "setplaytool verify: error: --tick must be auto or a whole number from 1 to 10000\n";
       return kUsageOrIo;
     }
