@@ -23,7 +23,7 @@ target_sources(setplay_backends PRIVATE src/label_placer.cpp)
 # Points and regions evaluate through the semantic library's evaluator.
 target_link_libraries(setplay_backends PUBLIC setplay::geometry PRIVATE setplay::semantic)
 # The Promela model of a team running a setplay (`convert --to promela`, `verify`).
-target_sources(setplay_backends PRIVATE src/promela_writer.cpp)
+target_sources(setplay_backends PRIVATE src/promela_writer.cpp src/promela_structure.cpp)
 # `--dialect libsetplay` (docs/compat.md): its check runs the `--compat libsetplay` pass.
 target_sources(setplay_backends PRIVATE src/libsetplay_writer.cpp)
 target_link_libraries(setplay_backends PRIVATE setplay::semantic)

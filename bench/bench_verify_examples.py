@@ -4,7 +4,8 @@ and --loss drop; a Markdown table (docs/verification.md, "Results") of each
 setplay's properties, states (the largest of its pan runs), pan seconds,
 memory and the wall time of the whole verify run (which includes compiling
 pan.c once, and with the interval clock the replay of each violation).
-The clock column: exact (tick 1), or the interval clock with its G."""
+The clock column: exact (tick 1), or the interval clock with its G.
+A property proved from the model's structure (no pan run) says so."""
 import json
 import pathlib
 import subprocess
@@ -35,7 +36,9 @@ def main():
             n = len(report["setplays"])
             for sp in report["setplays"]:
                 props = {p["name"]: p for p in sp["properties"]}
-                cells = [props[k]["status"].replace("_", " ") for k in
+                # "proved (structure)": proved from the model's structure, without pan
+                cells = [props[k]["status"].replace("_", " ") +
+                         (" (structure)" if props[k].get("method") == "structure" else "") for k in
                          ("termination", "bounded_leaving", "no_split", "directive_safety", "liveness")]
                 states = max(p["states"] for p in sp["properties"])
                 secs = sum(p["milliseconds"] for p in sp["properties"]) / 1000

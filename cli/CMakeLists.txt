@@ -1,6 +1,7 @@
 # The command-line tool: glue between options, the pipeline and the terminal.
-# File helpers the tests reach too (the line diff, atomic replacement).
-add_library(setplay_cli_support STATIC diff.cpp atomic_write.cpp interrupt_cleanup.cpp child_wait.cpp)
+# File helpers the tests reach too (the line diff, atomic replacement, running
+# spin and pan).
+add_library(setplay_cli_support STATIC diff.cpp atomic_write.cpp interrupt_cleanup.cpp child_wait.cpp verify_spin.cpp)
 target_include_directories(setplay_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(setplay_cli_support PRIVATE fmt::fmt)
 setplay_warnings(setplay_cli_support)
@@ -40,4 +41,4 @@ find_package(nlohmann_json REQUIRED)
 target_sources(setplaytool PRIVATE simulate_verb.cpp simulate_report.cpp simulate_page.cpp simulate_replay.cpp)
 target_link_libraries(setplaytool PRIVATE setplay_simulate nlohmann_json::nlohmann_json)
 # The Promela model and the SPIN verifier (docs/verification.md).
-target_sources(setplaytool PRIVATE verify_model.cpp verify_verb.cpp verify_spin.cpp verify_trace.cpp verify_trail.cpp)
+target_sources(setplaytool PRIVATE verify_model.cpp verify_verb.cpp verify_trace.cpp verify_trail.cpp)

@@ -102,6 +102,17 @@ PanReport parse_pan(const std::string& output) {
   return r;
 }
 
+ProcessResult run_pan(const std::vector<std::string>& argv, const std::string& directory, double seconds) {
+  std::error_code error;
+  static const std::regex trail(R"(model\.pml[0-9]*\.trail)");
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(directory, error)) {
+    if (std::regex_match(e.path().filename().string(), trail)) stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) fs::remove(p, error);
+  return run_process(argv, directory, seconds);
+}
+
 TempDir::TempDir() {
   std::string pattern = (fs::temp_directory_path() / "setplaytool-verify-XXXXXX").string();
   if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;

@@ -20,6 +20,12 @@ struct ProcessResult {
 // Runs argv[0] (searched in PATH) in `directory`; kills it after `seconds`.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& directory, double seconds);
 
+// Runs pan (`argv`) in `directory` after removing every trail file a pan run
+// before it left there (model.pml.trail, model.pml1.trail, ...): verify runs
+// pan once per property in one directory, and a trail left by one run (cut by
+// the time limit, say) must never be read as the next one's.
+ProcessResult run_pan(const std::vector<std::string>& argv, const std::string& directory, double seconds);
+
 // The full path of `program` in PATH, if there is one.
 std::optional<std::string> find_program(const std::string& program);
 

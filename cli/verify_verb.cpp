@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "setplay/backends/promela_structure.hpp"
+
 #include "json.hpp"
 #include "verbs.hpp"
 #include "verify_model.hpp"
@@ -37,6 +39,7 @@ struct VerifyOptions {
   int interval_above = kUnset;    // ages compared with more ticks than this are coarse (kUnset: 40)
   int saturate = 0;               // the saturating clock's top (0: off)
   std::string trail_dir;  // where each violation's trail file goes (empty: none)
+  std::string structure = "on";  // prove what the model's structure decides without pan (docs/verification.md)
 };
 
 // Under loss the exact model (tick 1) is searched in the time limit when the
@@ -101,6 +104,7 @@ struct Outcome {
   // violation it found, in order (the first one the engine replays is kept)
   std::vector<std::string> spin_outputs;
   std::string trail_file;   // where its trail was written
+  bool by_structure = false;  // proved from the model's structure, without pan
 };
 
 struct SetplayResult {
@@ -130,12 +134,14 @@ Variant build_variant(const std::string& root, const std::string& name, const st
     return v;
   }
   // clang compiles pan.c about twice as fast as gcc (pan.m is tens of
-  // thousands of lines). -O1 costs a few seconds more than -O0 to compile
-  // and makes pan about twice as fast, which decides the large models.
-  // With a perfect channel pan runs for milliseconds and the compilation is
-  // the whole cost: -O0 then.
+  // thousands of lines). -O0: -O1 makes pan about twice as fast, but it
+  // compiles cornerNearPost's lossy pan.c in 46.4 s against 4.2 s (clang, at
+  // a load of 13 on the 2 cores), and since the searches that needed the
+  // speed (termination and bounded_leaving over the whole space) are proved
+  // from the structure, every search left in the examples takes under a
+  // second of pan.
   const char* compiler = find_program("clang") ? "clang" : "cc";
-  std::vector<std::string> cc{compiler, loss == 0 ? "-O0" : "-O1", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
+  std::vector<std::string> cc{compiler, "-O0", "-w", fmt::format("-DMEMLIM={}", o.memory_mb), "-DVECTORSZ=4096",
                               "-o", "pan", "pan.c"};
   ProcessResult compiled = run_process(cc, v.dir, 4 * o.time_limit);
   if (compiled.exit_code != 0) v.error = "cc could not compile pan.c:\n" + compiled.output;
@@ -160,7 +166,7 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
     pan.push_back("-e");
     pan.push_back(fmt::format("-c{}", kAbstractErrors));
   }
-  ProcessResult run = run_process(pan, v.dir, o.time_limit);
+  ProcessResult run = run_pan(pan, v.dir, o.time_limit);
   out.pan = parse_pan(run.output);
   // An over-approximation's pan stopped by the limit while collecting
   // violations keeps the trails it wrote: they are still to be replayed.
@@ -284,7 +290,9 @@ void print_text(const std::vector<SetplayResult>& results, const VerifyOptions& 
                                               : std::string(" (exact)"));
     for (const Outcome& out : r.outcomes) {
       std::cout << fmt::format("  {:<17} {:<19} {}\n", out.property->name, status_name(out),
-                               out.status == Status::failed ? std::string() : figures(out.pan));
+                               out.status == Status::failed ? std::string()
+                               : out.by_structure              ? std::string("no search")
+                                                               : figures(out.pan));
       if (!out.reason.empty()) std::cout << "    " << out.reason << '\n';
       if (!out.trail_file.empty()) std::cout << "    trail: " << out.trail_file << " (simulate --replay)\n";
       if (out.status == Status::violated) {
@@ -315,7 +323,8 @@ void print_json(const std::vector<SetplayResult>& results, const VerifyOptions& 
                        {"states", static_cast<std::int64_t>(out.pan.states)},
                        {"milliseconds", static_cast<std::int64_t>(out.pan.seconds * 1000 + 0.5)},
                        {"memory_mb", static_cast<std::int64_t>(out.pan.memory_mb + 0.5)},
-                       {"depth", static_cast<std::int64_t>(out.pan.depth)}};
+                       {"depth", static_cast<std::int64_t>(out.pan.depth)},
+                       {"method", out.by_structure ? "structure" : "search"}};
       if (!out.reason.empty()) property["reason"] = out.reason;
       if (!out.trail_file.empty()) property["trail_file"] = out.trail_file;
       Json trail = Json::array();
@@ -401,6 +410,8 @@ int run_verify(int argc, char** argv) {
        "the saturating clock: abort timers count to E ticks, then may fire at any later tick or never (sound; violations replayed)")
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
       ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
+      ("structure", po::value(&o.structure)->value_name("on|off"),
+       "on (default): a property the model's structure decides (termination of a setplay without a cycle of steps, bounded_leaving when every step has an abortTime) is proved without pan; off: pan searches it too")
       ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),
        "write each violation's trail (SETPLAY.PROPERTY.trail.json) here, for `simulate --replay`");
   add_common_options(options, positional, common);
@@ -415,6 +426,10 @@ int run_verify(int argc, char** argv) {
   }
   if (o.format != "text" && o.format != "json" && o.format != "sarif") {
     std::cerr << "setplaytool verify: error: --format must be text, json or sarif\n";
+    return kUsageOrIo;
+  }
+  if (o.structure != "on" && o.structure != "off") {
+    std::cerr << "setplaytool verify: error: --structure must be on or off\n";
     return kUsageOrIo;
   }
   if ((o.interval_above != kUnset && o.interval_above < 0) || o.saturate < 0) {
@@ -501,20 +516,74 @@ int run_verify(int argc, char** argv) {
     // One pan for every property: `liveness` reads the cooperative world off
     // the run (the model's `uncoop` flag), so it needs no build of its own.
     Variant world = build_variant(root, "world", model, loss, o);
+    const bool abstract = popts.interval > 1 || popts.saturate_at > 0;
+    // The exact clock's model, built only when an over-approximation needs it
+    // (docs/verification.md, "When the over-approximation cannot decide"):
+    // with a perfect channel, and with the channel's loss.
+    PromelaOptions exact_opts = popts;
+    exact_opts.interval = 1;
+    exact_opts.saturate_at = 0;
+    const PromelaLayout exact_layout = promela_layout(entry.setplay, exact_opts);
+    std::optional<Variant> perfect, exact;
+    auto exact_variant = [&](std::optional<Variant>& variant, const char* name, int level) -> const Variant& {
+      if (!variant) variant = build_variant(root, name, model_text(input, entry, exact_opts), level, o);
+      return *variant;
+    };
     for (const PromelaProperty& p : promela_properties()) {
-      const bool abstract = popts.interval > 1 || popts.saturate_at > 0;
-      Outcome out = check(world, p, loss, popts.tick, o, layout, where, abstract);
+      // What holds by the model's structure needs no search (and the largest
+      // setplays' searches of these two properties do not end in the time
+      // limit). Only with tick 1: a coarse tick's model is another engine's.
+      std::optional<std::string> proof;
+      if (o.structure == "on" && popts.tick == 1) proof = promela_structural_proof(entry.setplay, popts, p.name);
       TrailMeta meta{result.file, entry.setplay.name, p.name, o.loss, p.cooperative,
                      popts.tick, layout.repeat, o.handover};
-      // The interval clock over-approximates: a violation counts only when
-      // the engine replays its trail.
-      if (out.status == Status::violated && abstract) {
-        out.reason = confirm(world, out, meta, layout, entry.setplay.name, o, where);
-        if (!out.reason.empty()) out.status = Status::unconfirmed;
+      const PromelaLayout* trail_layout = &layout;
+      Outcome out;
+      if (proof) {
+        out.property = &p;
+        out.status = Status::proved;
+        out.reason = *proof;
+        out.by_structure = true;
+        out.pan.finished = true;
+      } else {
+        // Under loss every run with a perfect channel is a run too (each copy
+        // heard is one of the channel's choices): a violation the exact model
+        // finds without loss is one with loss, and it needs no replay. Those
+        // searches are small, and the over-approximation's violations of the
+        // same property are often runs of the abstraction only.
+        if (abstract && loss > 0 && !p.cooperative && popts.tick == 1) {
+          Outcome without_loss = check(exact_variant(perfect, "perfect", 0), p, 0, 1, o, exact_layout, where, false);
+          if (without_loss.status == Status::violated) {
+            out = std::move(without_loss);
+            out.reason = fmt::format("found with a perfect channel, which is one of the channel's choices under --loss {}", o.loss);
+            meta.loss = "none";
+            trail_layout = &exact_layout;
+          }
+        }
+        if (out.property == nullptr) out = check(world, p, loss, popts.tick, o, layout, where, abstract);
+        // The interval clock over-approximates: a violation counts only when
+        // the engine replays its trail.
+        if (out.status == Status::violated && abstract && trail_layout == &layout) {
+          out.reason = confirm(world, out, meta, layout, entry.setplay.name, o, where);
+          if (!out.reason.empty()) out.status = Status::unconfirmed;
+        }
+        // Undecided by the over-approximation: the exact model under the same
+        // loss, whose proofs and violations both count (a violation is often
+        // found long before the whole space is searched).
+        if ((out.status == Status::unconfirmed || out.status == Status::unfinished) && abstract && popts.tick == 1) {
+          Outcome exact_out = check(exact_variant(exact, "exact", loss), p, loss, 1, o, exact_layout, where, false);
+          if (exact_out.status == Status::violated || exact_out.status == Status::proved) {
+            exact_out.reason = fmt::format("decided by the exact clock (the over-approximation did not: {})", out.reason);
+            out = std::move(exact_out);
+            trail_layout = &exact_layout;
+          } else {
+            out.reason += fmt::format("; the exact clock did not decide it either ({})", exact_out.reason);
+          }
+        }
       }
       if ((out.status == Status::violated || out.status == Status::unconfirmed) && !o.trail_dir.empty()) {
         const std::string path = (std::filesystem::path(o.trail_dir) / trail_file_name(entry.setplay.name, p.name)).string();
-        if (auto error = write_file_atomically(path, to_text(trail_document(out.spin_output, meta, layout)))) {
+        if (auto error = write_file_atomically(path, to_text(trail_document(out.spin_output, meta, *trail_layout)))) {
           std::cerr << "setplaytool verify: error: " << *error << '\n';
           failed = true;
         } else {

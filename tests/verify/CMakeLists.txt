@@ -16,3 +16,8 @@ add_test(NAME verify/cli
 add_test(NAME verify/abstractions
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.py abstractions $<TARGET_FILE:setplaytool>)
 set_tests_properties(verify/models verify/faults verify/cli verify/abstractions PROPERTIES SKIP_RETURN_CODE 77)
+# Each pan run has verify's 60 s limit, but a test that hangs must not eat the
+# suite's budget: these bounds are several times what each takes on the
+# loaded 2-core machine (most of it is compiling pan.c, once per setplay).
+set_tests_properties(verify/faults verify/cli verify/abstractions PROPERTIES TIMEOUT 600)
+set_tests_properties(verify/models PROPERTIES TIMEOUT 900)

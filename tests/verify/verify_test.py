@@ -14,7 +14,10 @@ abstractions TOOL: the interval clock and the saturating clock are sound:
     its search under drop is left to verify/faults) they never prove a
     property the exact model violates, never report as violated one it
     proves (a violation they find is replayed in the engine, else "not
-    confirmed"), and every violation they report replays.
+    confirmed"), and every violation they report replays. They search every
+    property (--structure off), so where the exact run proves termination
+    or bounded_leaving from the model's structure, their search must prove
+    it too (the two arguments cross-check), and every search must finish.
 cli TOOL: usage errors, the report formats, and a verify killed by a signal
     leaves no temporary directory.
 Exits 77 (skipped) when spin or cc is missing.
@@ -125,9 +128,10 @@ def models(tool, generator, count, update):
 
 
 def verify(tool, path, loss, trails):
-    # The verdicts are what is checked, not the speed: a loaded machine must
-    # not turn Fig. 10's exact search under drop (1.2 M states) into "not finished".
-    r = run([tool, "verify", "--loss", loss, "--format", "json", "--time-limit", "900", "--trail-dir", trails, path])
+    # The verdicts are what is checked, not the speed: the largest search
+    # here (Fig. 10's liveness under drop) is below a second, so the default
+    # limit of 60 s per pan run holds even on a loaded machine.
+    r = run([tool, "verify", "--loss", loss, "--format", "json", "--trail-dir", trails, path])
     if r.returncode not in (0, 1):
         raise SystemExit(f"{path}: verify exited {r.returncode}:\n{r.stderr}{r.stdout}")
     report = json.loads(r.stdout)
@@ -160,8 +164,23 @@ def fault(tool, path, loss, expected, trails):
     severity = got["no_split"]["severity"]
     if expected.get("no_split") and severity != "warning":
         failures.append(f"{path.name}: no_split is reported as {severity}, not a warning")
+    # termination and bounded_leaving are proved from the structure where it
+    # decides them (docs/verification.md), searched where it does not
+    for prop, method in STRUCTURE.get(path.name, {}).items():
+        if got[prop].get("method") != method:
+            failures.append(f"{path.name} --loss {loss}: {prop} by {got[prop].get('method')}, expected {method}")
     failures += replay(tool, path, got)
     return failures
+
+
+# How each playbook's termination and bounded_leaving are decided: a cycle of
+# steps or a step without abortTime (that can be waited in) needs the search.
+STRUCTURE = {
+    "handover_unheard.setplay": {"termination": "structure", "bounded_leaving": "search"},
+    "cycle_no_abort_time.setplay": {"termination": "search", "bounded_leaving": "search"},
+    "finish_only_lead.setplay": {"termination": "structure", "bounded_leaving": "structure"},
+    "fig10-simpleCorner.setplay": {"termination": "structure", "bounded_leaving": "structure"},
+}
 
 
 def fault_cases():
@@ -211,7 +230,7 @@ def abstractions(tool):
         for path, loss, expected in fault_cases()[:len(FAULTS)]:
             for clock in ABSTRACTIONS:
                 trails = pathlib.Path(work) / f"{path.stem}{clock[0]}"
-                r = run([tool, "verify", "--loss", loss, *clock, "--format", "json", "--time-limit", "900",
+                r = run([tool, "verify", "--loss", loss, *clock, "--structure", "off", "--format", "json",
                          "--trail-dir", trails, path])
                 if r.returncode not in (0, 1):
                     failures.append(f"{path.name} {' '.join(clock)}: verify exited {r.returncode}:\n{r.stderr}")
@@ -226,7 +245,16 @@ def abstractions(tool):
                 for prop in PROPERTIES:
                     exact = expected.get(prop, "proved")
                     status = got[prop]["status"]
-                    allowed = {"violated", "not_confirmed"} if exact == "violated" else {"proved", "not_confirmed", "not_finished"}
+                    # a proof is expected where the abstraction exists for it (the
+                    # properties that need the whole state space); elsewhere a run of
+                    # the abstraction only may stop it ("not confirmed"), never a
+                    # search that does not finish: these models are small
+                    if exact == "violated":
+                        allowed = {"violated", "not_confirmed"}
+                    elif prop in ("termination", "bounded_leaving"):
+                        allowed = {"proved"}
+                    else:
+                        allowed = {"proved", "not_confirmed"}
                     print(f"{path.name} {' '.join(clock)}: {prop} {status} (exact: {exact})")
                     if status not in allowed:
                         failures.append(f"{path.name} {' '.join(clock)}: {prop} is {status}, but the exact model says {exact}")
@@ -291,14 +319,15 @@ def cli(tool):
     for args, message in [(["--loss", "lots"], "--loss must be"), (["--format", "xml"], "--format must be"),
                           (["--tick", "0"], "--tick must be"), (["--setplay", "nope"], "no setplay named"),
                           (["--interval-above", "-1"], "must not be negative"),
-                          (["--saturate", "-2"], "must not be negative")]:
+                          (["--saturate", "-2"], "must not be negative"),
+                          (["--structure", "maybe"], "--structure must be on or off")]:
         r = run([tool, "verify", *args, fig10])
         if r.returncode not in (1, 2) or message not in r.stderr:
             failures.append(f"verify {' '.join(args)}: exit {r.returncode}, stderr {r.stderr!r}")
     r = run([tool, "verify", "--loss", "none", fig10])
     if r.returncode != 0 or "termination" not in r.stdout or "proved" not in r.stdout:
         failures.append(f"verify text: exit {r.returncode}\n{r.stdout}{r.stderr}")
-    r = run([tool, "verify", "--loss", "drop", "--format", "sarif", "--time-limit", "900", fig10])
+    r = run([tool, "verify", "--loss", "drop", "--format", "sarif", fig10])
     sarif = json.loads(r.stdout)
     levels = sorted(res["level"] for res in sarif["runs"][0]["results"])
     if levels != ["error", "warning"]:
