@@ -103,6 +103,8 @@ struct Outcome {
   // an over-approximation's pan keeps searching after an error: every
   // violation it found, in order (the first one the engine replays is kept)
   std::vector<std::string> spin_outputs;
+  long trails = 0;  // how many trails pan wrote (`spin -t K` reads the K-th, when the replay needs it)
+  int loss = 0;     // the model's LOSS, for `spin -t`
   std::string trail_file;   // where its trail was written
   bool by_structure = false;  // proved from the model's structure, without pan
 };
@@ -197,12 +199,15 @@ Outcome check(const Variant& v, const PromelaProperty& p, int loss, int tick, co
     out.warning = std::string_view(p.name) == "no_split";
     std::error_code ignored;
     if (abstract) {
-      // -e writes model.pml1.trail, model.pml2.trail, ...
-      for (long k = 1; k <= std::min<long>(std::max(out.pan.errors, found), kAbstractErrors); ++k) {
-        ProcessResult replay = run_process({"spin", fmt::format("-t{}", k), "-T", fmt::format("-DLOSS={}", loss), "model.pml"},
-                                           v.dir, o.time_limit);
+      // -e writes model.pml1.trail, model.pml2.trail, ...; only the first
+      // is read here, the others when the replay of the ones before fails
+      // (they stay until the next pan run in this directory removes them)
+      out.trails = std::min<long>(std::max(out.pan.errors, found), kAbstractErrors);
+      out.loss = loss;
+      if (out.trails > 0) {
+        ProcessResult replay = run_process({"spin", "-t1", "-T", fmt::format("-DLOSS={}", loss), "model.pml"}, v.dir,
+                                           o.time_limit);
         out.spin_outputs.push_back(std::move(replay.output));
-        std::filesystem::remove(fmt::format("{}/model.pml{}.trail", v.dir, k), ignored);
       }
       if (out.spin_outputs.empty()) out.spin_outputs.emplace_back();
       out.spin_output = out.spin_outputs.front();
@@ -240,7 +245,13 @@ std::string confirm(const Variant& v, Outcome& out, const TrailMeta& meta, const
   }
   const std::string path = v.dir + "/" + trail_file_name(setplay, out.property->name);
   std::string first_why;
-  for (const std::string& spin_output : out.spin_outputs) {
+  for (long k = 1; k <= std::max<long>(1, out.trails); ++k) {
+    if (static_cast<std::size_t>(k) > out.spin_outputs.size()) {
+      ProcessResult trail = run_process({"spin", fmt::format("-t{}", k), "-T", fmt::format("-DLOSS={}", out.loss), "model.pml"},
+                                        v.dir, o.time_limit);
+      out.spin_outputs.push_back(std::move(trail.output));
+    }
+    const std::string spin_output = out.spin_outputs[static_cast<std::size_t>(k - 1)];
     if (write_file_atomically(path, to_text(trail_document(spin_output, meta, layout))).has_value()) {
       return "found by an over-approximation; its trail could not be written for the replay";
     }
