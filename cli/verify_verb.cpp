@@ -422,7 +422,7 @@ int run_verify(int argc, char** argv) {
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
       ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
       ("structure", po::value(&o.structure)->value_name("on|off"),
-       "on (default): a property the model's structure decides (termination of a setplay without a cycle of steps, bounded_leaving when every step has an abortTime) is proved without pan; off: pan searches it too")
+       "on (default): a property the model's structure decides (termination of a setplay without a cycle of steps, bounded_leaving when every step has an abortTime) is proved without pan, and directive_safety is searched without the robots that only listen; off: pan searches every property in the whole model")
       ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),
        "write each violation's trail (SETPLAY.PROPERTY.trail.json) here, for `simulate --replay`");
   add_common_options(options, positional, common);
@@ -535,7 +535,12 @@ int run_verify(int argc, char** argv) {
     exact_opts.interval = 1;
     exact_opts.saturate_at = 0;
     const PromelaLayout exact_layout = promela_layout(entry.setplay, exact_opts);
-    std::optional<Variant> perfect, exact;
+    std::optional<Variant> perfect, exact, speakers;
+    // directive_safety does not depend on the robots that only listen: it is
+    // searched in the model without them first (docs/verification.md, "Listeners")
+    std::size_t listeners = 0;
+    const ModelInput::Entry without_listeners{promela_without_listeners(entry.setplay, listeners), entry.file};
+    const PromelaLayout speakers_layout = promela_layout(without_listeners.setplay, popts);
     auto exact_variant = [&](std::optional<Variant>& variant, const char* name, int level) -> const Variant& {
       if (!variant) variant = build_variant(root, name, model_text(input, entry, exact_opts), level, o);
       return *variant;
@@ -562,7 +567,18 @@ int run_verify(int argc, char** argv) {
         // finds without loss is one with loss, and it needs no replay. Those
         // searches are small, and the over-approximation's violations of the
         // same property are often runs of the abstraction only.
-        if (abstract && loss > 0 && !p.cooperative && popts.tick == 1) {
+        if (o.structure == "on" && std::string_view(p.name) == "directive_safety" && listeners > 0 &&
+            listeners < entry.setplay.players.items.size()) {
+          if (!speakers) speakers = build_variant(root, "speakers", model_text(input, without_listeners, popts), loss, o);
+          Outcome reduced = check(*speakers, p, loss, popts.tick, o, speakers_layout, where, abstract);
+          if (reduced.status == Status::proved || reduced.status == Status::coarse) {
+            out = std::move(reduced);
+            out.reason = fmt::format("searched without the {} robot{} that lead no step and no directive names (they say "
+                                     "nothing and keep no directive){}",
+                                     listeners, listeners == 1 ? "" : "s", out.reason.empty() ? "" : "; " + out.reason);
+          }
+        }
+        if (out.property == nullptr && abstract && loss > 0 && !p.cooperative && popts.tick == 1) {
           Outcome without_loss = check(exact_variant(perfect, "perfect", 0), p, 0, 1, o, exact_layout, where, false);
           if (without_loss.status == Status::violated) {
             out = std::move(without_loss);

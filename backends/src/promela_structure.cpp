@@ -69,7 +69,48 @@ std::optional<std::int64_t> step_on_cycle(const ir::Setplay& sp) {
   return std::nullopt;
 }
 
+// Whether the writer's `resolve` may bind reference `ref` to :players entry
+// `entry`: the same role, or our player of the same number (the entry's team
+// is not compared there, so not here either).
+bool may_bind(const ir::PlayerRef& entry, const ir::PlayerRef& ref) {
+  const auto* re = std::get_if<ir::RoleRef>(&entry.value);
+  const auto* rr = std::get_if<ir::RoleRef>(&ref.value);
+  if (re && rr) return re->name == rr->name;
+  const auto* fe = std::get_if<ir::FixedPlayer>(&entry.value);
+  const auto* fr = std::get_if<ir::FixedPlayer>(&ref.value);
+  return fe && fr && fr->team == ir::Team::our && fe->number == fr->number;
+}
+
+const std::optional<ir::DirectiveList>& directives_of(const ir::Transition& tr) {
+  return std::visit([](const auto& t) -> const std::optional<ir::DirectiveList>& { return t.directives; }, tr.value);
+}
+
+bool speaks_or_is_directed(const ir::Setplay& sp, const ir::PlayerRef& player) {
+  for (const ir::Step& step : sp.steps) {
+    if (may_bind(player, step.lead_player)) return true;
+    for (const ir::Transition& tr : step.transitions) {
+      if (!directives_of(tr)) continue;
+      for (const ir::Directive& d : directives_of(tr)->items) {
+        for (const ir::PlayerRef& p : d.players.items) {
+          if (may_bind(player, p)) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+ir::Setplay promela_without_listeners(const ir::Setplay& setplay, std::size_t& removed) {
+  ir::Setplay out = setplay;
+  out.players.items.clear();
+  for (const ir::PlayerRef& p : setplay.players.items) {
+    if (speaks_or_is_directed(setplay, p)) out.players.items.push_back(p);
+  }
+  removed = setplay.players.items.size() - out.players.items.size();
+  return out;
+}
 
 std::optional<std::string> promela_structural_proof(const ir::Setplay& setplay, const PromelaOptions& options,
                                                     std::string_view property) {

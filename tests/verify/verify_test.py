@@ -289,6 +289,43 @@ def no_false_proved(tool):
     return failures
 
 
+# Two steps, three roles: r2 leads no step and no directive names it.
+LISTENER_PLAY = """(setplay :name withListener :players (list (playerRole :roleName r0) (playerRole :roleName r1)
+  (playerRole :roleName r2))
+ :steps (seq
+  (step :id 0 :waitTime 5 :abortTime 30 :participants (list (at r0 (pt :x 0 :y 0)) (at r1 (pt :x 5 :y 0)))
+   :leadPlayer r0 :transitions (nextStep :id 1 :condition (canPassPl :from r0 :to r1)
+    :directives (do :players r1 :actions (intercept))))
+  (step :id 1 :abortTime 30 :participants (list (at r1 (pt :x 5 :y 0)))
+   :leadPlayer r1 :transitions (finish :condition (canShoot :players r1)))))
+"""
+
+
+def listeners_left_out(tool):
+    """directive_safety is searched without the robot that only listens, and
+    the whole model's search (--structure off) gives the same verdict."""
+    failures = []
+    with tempfile.TemporaryDirectory() as work:
+        path = pathlib.Path(work) / "listener.setplay"
+        path.write_text(LISTENER_PLAY)
+        got = {}
+        for structure in ("on", "off"):
+            r = run([tool, "verify", "--loss", "drop", "--structure", structure, "--format", "json", path])
+            if r.returncode not in (0, 1):
+                return [f"listener playbook --structure {structure}: exit {r.returncode}\n{r.stderr}"]
+            (setplay,) = json.loads(r.stdout)["setplays"]
+            got[structure] = {p["name"]: p for p in setplay["properties"]}["directive_safety"]
+        if "without the 1 robot" not in got["on"].get("reason", ""):
+            failures.append(f"listener playbook: directive_safety not searched without the listener: {got['on']}")
+        if got["on"]["status"] != "proved" or got["off"]["status"] != "proved":
+            failures.append(f"listener playbook: directive_safety {got['on']['status']} without the listener, "
+                            f"{got['off']['status']} with it; both must be proved")
+        if not got["on"]["states"] < got["off"]["states"]:
+            failures.append(f"listener playbook: {got['on']['states']} states without the listener, "
+                            f"{got['off']['states']} with it")
+    return failures
+
+
 def killed_leaves_nothing(tool):
     """SIGTERM while pan.c compiles: the temporary directory goes with verify."""
     import os
@@ -339,6 +376,7 @@ def cli(tool):
     r = run([tool, "verify", fig10], env={"PATH": "/nonexistent"})
     if r.returncode != 2 or "spin" not in r.stderr:
         failures.append(f"verify without spin: exit {r.returncode}, {r.stderr!r}")
+    failures += listeners_left_out(tool)
     failures += killed_leaves_nothing(tool)
     failures += no_false_proved(tool)
     return failures

@@ -22,4 +22,12 @@ namespace setplay {
 std::optional<std::string> promela_structural_proof(const ir::Setplay& setplay, const PromelaOptions& options,
                                                     std::string_view property);
 
+// The setplay without its listeners: the :players entries that lead no step
+// and that no directive names. In the model a listener says nothing (only a
+// step's lead has an outbox) and has no directive to keep, so no other
+// robot and no flag of `directive_safety` depends on it: that property holds
+// in the model with them exactly when in the model without them
+// (docs/verification.md, "Listeners"). `removed`: how many were left out.
+ir::Setplay promela_without_listeners(const ir::Setplay& setplay, std::size_t& removed);
+
 }  // namespace setplay
