@@ -65,7 +65,9 @@ def main():
         most = max(p["states"] for p in props)
         pan = sum(p["milliseconds"] for p in props) / 1000
         statuses = ", ".join(f"{p['name']} {p['status']}" for p in props if p["status"] != "proved") or "all proved"
-        print(f"| {steps} steps, {roles} roles | {loss} | {term['states']:,} | {most:,} | {pan:.2f} | {wall:.1f} | {statuses} |")
+        # a termination proved from the model's structure ran no search
+        term_cell = "structure" if term.get("method") == "structure" else f"{term['states']:,}"
+        print(f"| {steps} steps, {roles} roles | {loss} | {term_cell} | {most:,} | {pan:.2f} | {wall:.1f} | {statuses} |")
         sys.stdout.flush()
 
 
