@@ -562,11 +562,9 @@ int run_verify(int argc, char** argv) {
         out.by_structure = true;
         out.pan.finished = true;
       } else {
-        // Under loss every run with a perfect channel is a run too (each copy
-        // heard is one of the channel's choices): a violation the exact model
-        // finds without loss is one with loss, and it needs no replay. Those
-        // searches are small, and the over-approximation's violations of the
-        // same property are often runs of the abstraction only.
+        // A proof without the listeners is a proof with them; a violation
+        // there is real too, but its trail has fewer robots than the engine:
+        // the whole model is searched for one.
         if (o.structure == "on" && std::string_view(p.name) == "directive_safety" && listeners > 0 &&
             listeners < entry.setplay.players.items.size()) {
           if (!speakers) speakers = build_variant(root, "speakers", model_text(input, without_listeners, popts), loss, o);
@@ -578,6 +576,11 @@ int run_verify(int argc, char** argv) {
                                      listeners, listeners == 1 ? "" : "s", out.reason.empty() ? "" : "; " + out.reason);
           }
         }
+        // Under loss every run with a perfect channel is a run too (each copy
+        // heard is one of the channel's choices): a violation the exact model
+        // finds without loss is one with loss, and it needs no replay. Those
+        // searches are small, and the over-approximation's violations of the
+        // same property are often runs of the abstraction only.
         if (out.property == nullptr && abstract && loss > 0 && !p.cooperative && popts.tick == 1) {
           Outcome without_loss = check(exact_variant(perfect, "perfect", 0), p, 0, 1, o, exact_layout, where, false);
           if (without_loss.status == Status::violated) {
