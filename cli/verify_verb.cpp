@@ -39,7 +39,10 @@ struct VerifyOptions {
   int interval_above = kUnset;    // ages compared with more ticks than this are coarse (kUnset: 40)
   int saturate = 0;               // the saturating clock's top (0: off)
   std::string trail_dir;  // where each violation's trail file goes (empty: none)
-  std::string structure = "on";  // prove what the model's structure decides without pan (docs/verification.md)
+  // on: what the model's structure decides is proved without pan, and the
+  // exact reductions and searches of docs/verification.md run; off: every
+  // property is pan's search of the chosen clock's model alone (to cross-check)
+  std::string structure = "on";
 };
 
 // Under loss the exact model (tick 1) is searched in the time limit when the
@@ -422,7 +425,7 @@ int run_verify(int argc, char** argv) {
       ("time-limit", po::value(&o.time_limit)->value_name("S"), "seconds per pan run before it counts as not finished (default 60)")
       ("memory", po::value(&o.memory_mb)->value_name("MB"), "pan's memory bound (default 1024)")
       ("structure", po::value(&o.structure)->value_name("on|off"),
-       "on (default): a property the model's structure decides (termination of a setplay without a cycle of steps, bounded_leaving when every step has an abortTime) is proved without pan, and directive_safety is searched without the robots that only listen; off: pan searches every property in the whole model")
+       "on (default): a property the model's structure decides (termination of a setplay without a cycle of steps, bounded_leaving when every step has an abortTime) is proved without pan, directive_safety is searched without the robots that only listen, and an over-approximation's undecided property is searched with a perfect channel and the exact clock; off: pan searches every property in the model of the chosen clock alone")
       ("trail-dir", po::value(&o.trail_dir)->value_name("DIR"),
        "write each violation's trail (SETPLAY.PROPERTY.trail.json) here, for `simulate --replay`");
   add_common_options(options, positional, common);
@@ -581,7 +584,7 @@ int run_verify(int argc, char** argv) {
         // finds without loss is one with loss, and it needs no replay. Those
         // searches are small, and the over-approximation's violations of the
         // same property are often runs of the abstraction only.
-        if (out.property == nullptr && abstract && loss > 0 && !p.cooperative && popts.tick == 1) {
+        if (out.property == nullptr && o.structure == "on" && abstract && loss > 0 && !p.cooperative && popts.tick == 1) {
           Outcome without_loss = check(exact_variant(perfect, "perfect", 0), p, 0, 1, o, exact_layout, where, false);
           if (without_loss.status == Status::violated) {
             out = std::move(without_loss);
@@ -600,7 +603,8 @@ int run_verify(int argc, char** argv) {
         // Undecided by the over-approximation: the exact model under the same
         // loss, whose proofs and violations both count (a violation is often
         // found long before the whole space is searched).
-        if ((out.status == Status::unconfirmed || out.status == Status::unfinished) && abstract && popts.tick == 1) {
+        if (o.structure == "on" && (out.status == Status::unconfirmed || out.status == Status::unfinished) && abstract &&
+            popts.tick == 1) {
           Outcome exact_out = check(exact_variant(exact, "exact", loss), p, loss, 1, o, exact_layout, where, false);
           if (exact_out.status == Status::violated || exact_out.status == Status::proved) {
             exact_out.reason = fmt::format("decided by the exact clock (the over-approximation did not: {})", out.reason);

@@ -326,6 +326,30 @@ def listeners_left_out(tool):
     return failures
 
 
+def perfect_channel_first(tool):
+    """cornerNearPost under drop gets the interval clock, whose no_split
+    violations are often runs of the abstraction only; the split it has with a
+    perfect channel is a run under drop too, and is reported from the exact
+    model, with a trail that replays. With --structure off only the interval
+    model's own search counts."""
+    failures = []
+    corner = EXAMPLES / "corner-near-post.setplay"
+    with tempfile.TemporaryDirectory() as trails:
+        r = run([tool, "verify", "--loss", "drop", "--format", "json", "--trail-dir", trails, corner])
+        (setplay,) = json.loads(r.stdout)["setplays"]
+        got = {p["name"]: p for p in setplay["properties"]}
+        split = got["no_split"]
+        if setplay["interval"] == 1:
+            failures.append("cornerNearPost --loss drop: not the interval clock, the test cannot tell")
+        if split["status"] != "violated" or "perfect channel" not in split.get("reason", ""):
+            failures.append(f"cornerNearPost --loss drop: no_split {split['status']}, {split.get('reason')!r}")
+        elif json.loads(pathlib.Path(split["trail_file"]).read_text())["loss"] != "none":
+            failures.append("cornerNearPost --loss drop: the perfect channel's trail does not say loss none")
+        else:
+            failures += replay(tool, corner, {"no_split": split})
+    return failures
+
+
 def killed_leaves_nothing(tool):
     """SIGTERM while pan.c compiles: the temporary directory goes with verify."""
     import os
@@ -377,6 +401,7 @@ def cli(tool):
     if r.returncode != 2 or "spin" not in r.stderr:
         failures.append(f"verify without spin: exit {r.returncode}, {r.stderr!r}")
     failures += listeners_left_out(tool)
+    failures += perfect_channel_first(tool)
     failures += killed_leaves_nothing(tool)
     failures += no_false_proved(tool)
     return failures
