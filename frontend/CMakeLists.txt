@@ -5,6 +5,7 @@ add_library(setplay_frontend
   src/read.cpp
   common/assemble.cpp
   common/lexical.cpp
+  common/number_value.cpp
   common/libsetplay_spelling.cpp
   xml/prescan.cpp
   xml/xml_text.cpp

@@ -2,6 +2,8 @@
 
 #include "lexical_grammar.hpp"
 
+#include <fmt/format.h>
+
 namespace setplay::lexical {
 
 namespace {
@@ -24,6 +26,16 @@ bool is_version_token(std::string_view s) {
     if (!is_version_char(c)) return false;
   }
   return true;
+}
+
+std::optional<std::string> paren_imbalance(std::string_view text) {
+  std::size_t depth = 0;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')' && depth-- == 0) return std::string("a `)` closes nothing");
+  }
+  if (depth > 0) return fmt::format("{} `(` never closed", depth);
+  return std::nullopt;
 }
 
 }  // namespace setplay::lexical

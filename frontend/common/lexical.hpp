@@ -4,6 +4,8 @@
 // s-expression lexer's X3 parsers (lexical_grammar.hpp), run over the whole string.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace setplay::lexical {
@@ -17,5 +19,8 @@ bool is_setplay_number(std::string_view s);
 // (`2.1-beta`, docs/language-decisions.md).
 constexpr bool is_version_char(char c) { return c > ' ' && c < 127 && c != '(' && c != ')' && c != ';'; }
 bool is_version_token(std::string_view s);
+// Free text is written between `(` and `)`, so its parentheses must balance:
+// what is wrong with them ("a `)` closes nothing"), or nothing.
+std::optional<std::string> paren_imbalance(std::string_view text);
 
 }  // namespace setplay::lexical

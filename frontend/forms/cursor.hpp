@@ -18,6 +18,10 @@
 //   std::optional<SourceRange> items(Kind k, F item)
 //                                  reads a form of positional items only,
 //                                  calling item(C&) once per item
+//   std::optional<SourceRange> positional(Kind k, n, expected, F item)
+//                                  reads a form of exactly `n` items, calling
+//                                  item(i, C&) for each; nothing when it has
+//                                  fewer (`expected` names them) or more
 //   Location head_loc()            where a form-level error points (after
 //                                  the form was opened)
 //   std::string form_name(h)       how a message names the form: `not`, `<not>`

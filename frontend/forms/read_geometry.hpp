@@ -14,6 +14,49 @@
 namespace setplay::forms {
 
 template <typename C>
+std::optional<ir::Point> read_point(C& c);
+
+// `(+ P P)` / `<sum>`: two points.
+template <typename C>
+std::optional<ir::Point> read_point_sum(C& c) {
+  std::optional<ir::Point> sides[2];
+  auto range = c.positional(Kind::point, 2, "2 points", [&](std::size_t i, C& item) { sides[i] = read_point(item); });
+  if (!range || !sides[0] || !sides[1]) return std::nullopt;
+  return ir::Point{ir::PtSum{std::move(*sides[0]), std::move(*sides[1])}, *range};
+}
+
+// The end of `pt` once its keys are read (`ball` is each syntax's own):
+// `:player` alone, or `:x` with `:y`. Missing keys are blamed at `head`.
+template <typename C>
+std::optional<ir::Point> finish_pt(C& c, const bool (&seen)[3], Location conflict_at, Location head,
+                                   std::string_view ball, std::optional<ir::DecimalValue>& x,
+                                   std::optional<ir::DecimalValue>& y, std::optional<ir::PlayerRef>& player,
+                                   SourceRange range) {
+  const auto& keys = syntax::form(FormId::pt).keys;
+  const std::string name = C::form_name("pt");
+  if (seen[2]) {
+    if (seen[0] || seen[1]) {
+      c.report(diag::conflicting_keywords(conflict_at, name, C::key_name(keys[2]),
+                                          fmt::format("{}/{}", C::key_name(keys[0]), C::key_name(keys[1]))));
+      return std::nullopt;
+    }
+    if (!player) return std::nullopt;
+    return ir::Point{ir::PtPlayer{std::move(*player)}, range};
+  }
+  if (!seen[0] || !seen[1]) {
+    if (seen[0] || seen[1]) {
+      c.report(diag::missing_keyword(head, name, C::key_name(keys[seen[0] ? 1 : 0])));
+    } else {
+      c.report(diag::missing_alternative(head, name, fmt::format("{} {}", C::key_name(keys[0]), C::key_name(keys[1])),
+                                         fmt::format("{}` or `{}", C::key_name(keys[2]), ball)));
+    }
+    return std::nullopt;
+  }
+  if (!x || !y) return std::nullopt;
+  return ir::Point{ir::PtFixed{std::move(*x), std::move(*y)}, range};
+}
+
+template <typename C>
 std::optional<ir::Point> read_point(C& c) {
   std::optional<ir::ParamRef> bare;
   if (c.bare_param(bare)) return bare ? std::optional<ir::Point>(ir::Point{*bare, bare->range}) : std::nullopt;
@@ -27,7 +70,7 @@ std::optional<ir::Point> read_point(C& c) {
     SourceRange range = ref->range;
     return ir::Point{std::move(*ref), range};
   }
-  if (h == "+" || h == "sum") return c.point_sum();
+  if (h == "+" || h == "sum") return read_point_sum(c);
   if (h == "ptRel") {
     typename C::Keywords args(c, FormId::pt_rel);
     if (!args.opened()) return std::nullopt;

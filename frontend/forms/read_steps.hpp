@@ -7,8 +7,30 @@
 
 #include "../common/value_limits.hpp"
 #include "cursor.hpp"
+#include "read_geometry.hpp"
+#include "read_players.hpp"
 
 namespace setplay::forms {
+
+// `(at PLAYER REGION)` / `<at>`, at a form the caller found to be one: fills
+// `part`; false when it could not be read (reported).
+template <typename C>
+bool read_at(C& c, ir::Participation& part) {
+  std::optional<ir::PlayerRef> who;
+  std::optional<ir::Region> where;
+  auto range = c.positional(Kind::none, 2, "a player and a region", [&](std::size_t i, C& item) {
+    if (i == 0) {
+      who = read_player_ref(item, false);
+    } else {
+      where = read_region(item);
+    }
+  });
+  if (!range || !who || !where) return false;
+  part.range = *range;
+  part.player = std::move(*who);
+  part.at = std::move(*where);
+  return true;
+}
 
 template <typename C>
 std::optional<ir::Directive> read_directive(C& c) {

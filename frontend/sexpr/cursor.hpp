@@ -37,6 +37,21 @@ class Cursor {
     }
     return form->range(p_.close(*form));
   }
+  template <typename F>
+  std::optional<SourceRange> positional(Items items, std::size_t n, std::string_view expected, F item) {
+    auto form = p_.open(items);
+    if (!form) return std::nullopt;
+    std::size_t count = 0;
+    for (; count < n && p_.more(*form); ++count) {
+      Cursor sub(p_);
+      item(count, sub);
+    }
+    const std::size_t errors = p_.error_count();
+    SourceRange range = form->range(p_.close_strict(*form, items == Items::none ? "argument" : noun(items)));
+    if (count < n) p_.report(diag::wrong_arity(p_.loc(form->head_range), form->head, expected, count));
+    if (count < n || p_.error_count() != errors) return std::nullopt;  // too few, or more
+    return range;
+  }
   Location head_loc() const { return p_.loc(head_range_); }
   static std::string form_name(std::string_view head) { return std::string(head); }
   static std::string key_name(const KeySpec& key) { return fmt::format(":{}", key.name); }
@@ -49,7 +64,6 @@ class Cursor {
   bool bare_param(std::optional<ir::ParamRef>& out);
   std::optional<ir::ParamRef> param_form(ir::ParamType type);
   static bool fits(Items items, std::string_view head) { return head_fits(items, head); }
-  std::optional<ir::Point> point_sum();
   std::optional<ir::Point> pt();
   void report(Diagnostic d) { p_.report(std::move(d)); }
   std::size_t error_count() const { return p_.error_count(); }

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 
 #include <fmt/format.h>
 
+#include "../common/number_value.hpp"
 #include "setplay/diagnostics/suggest.hpp"
 
 namespace setplay::sexpr {
@@ -449,31 +449,24 @@ std::uint32_t KeywordArgs::finish() {
 
 // ------------------------------------------------------------ scalars
 
+// The token's value, or nothing once the refusal is reported.
+template <typename IrValue, typename Checked>
+std::optional<IrValue> Parser::take_number(Checked checked) {
+  const SourceRange range = tok_.range;
+  auto* refusal = std::get_if<Diagnostic>(&checked);
+  if (refusal != nullptr) report(std::move(*refusal));
+  advance();
+  if (refusal != nullptr) return std::nullopt;
+  return IrValue{std::get<0>(checked), range};
+}
+
 std::optional<ir::Number> Parser::number(What what, bool non_negative) {
   if (tok_.kind != TokenKind::number) {
     if (tok_.kind != TokenKind::error) report(diag::wrong_value_kind(loc(tok_.range), fmt::format("a number for {}", what.str()), found()));
     skip_datum();
     return std::nullopt;
   }
-  ir::Number n{0, tok_.range};
-  // Parsed in place: a copy of the digits allocated for every number longer than 15 bytes.
-  std::string_view spelled = tok_.text.front() == '+' ? tok_.text.substr(1) : tok_.text;
-  auto [ptr, ec] = std::from_chars(spelled.data(), spelled.data() + spelled.size(), n.value);
-  (void)ptr;
-  if (ec != std::errc()) {
-    report(diag::number_out_of_range(loc(tok_.range), what.str(), "representable as a 64-bit floating-point number",
-                                     tok_.text.substr(0, 40)));
-    advance();
-    return std::nullopt;
-  }
-  if (non_negative && n.value < 0) {
-    report(diag::number_out_of_range(loc(tok_.range), what.str(), "non-negative", tok_.text));
-    advance();
-    return std::nullopt;
-  }
-  if (n.value == 0) n.value = 0;  // no negative zero in the IR
-  advance();
-  return n;
+  return take_number<ir::Number>(lexical::number_value(tok_.text, loc(tok_.range), what, non_negative));
 }
 
 std::optional<ir::Integer> Parser::integer(What what, std::int64_t min, std::int64_t max) {
@@ -482,25 +475,7 @@ std::optional<ir::Integer> Parser::integer(What what, std::int64_t min, std::int
     skip_datum();
     return std::nullopt;
   }
-  std::string_view text = tok_.text;
-  if (text.find_first_of(".eE") != std::string_view::npos) {
-    report(diag::expected_integer(loc(tok_.range), what.str(), text));
-    advance();
-    return std::nullopt;
-  }
-  if (text.front() == '+') text.remove_prefix(1);
-  ir::Integer n{0, tok_.range};
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n.value);
-  (void)ptr;
-  if (ec != std::errc() || n.value < min || n.value > max) {
-    report(diag::number_out_of_range(loc(tok_.range), what.str(), fmt::format("in {}..{}", min, max),
-                                     tok_.text.size() > 40 ? fmt::format("{}...", tok_.text.substr(0, 40))
-                                                           : std::string(tok_.text)));
-    advance();
-    return std::nullopt;
-  }
-  advance();
-  return n;
+  return take_number<ir::Integer>(lexical::integer_value(tok_.text, loc(tok_.range), what, min, max));
 }
 
 std::optional<std::string> Parser::name_value(What what) {

@@ -51,6 +51,8 @@ class Parser {
   std::optional<ir::IntegerValue> integer_value(What what);
   std::optional<ir::Number> number(What what, bool non_negative);
   std::optional<ir::Integer> integer(What what, std::int64_t min, std::int64_t max);
+  template <typename IrValue, typename Checked>
+  std::optional<IrValue> take_number(Checked checked);
   std::optional<std::string> name_value(What what);
 
   // --- an open form `(head ...` on the stack ---

@@ -43,27 +43,8 @@ std::optional<ir::Participation> Parser::participation() {
   CommentSink sink(*this, part.comments);
   SourceRange start = tok().range;
   if (kind() == TokenKind::lparen && peek_head() == "at") {
-    auto form = open(Items::none);
-    if (!form) return std::nullopt;
-    std::optional<ir::PlayerRef> who;
-    std::optional<ir::Region> where;
-    std::size_t count = 0;
-    if (more(*form)) {
-      who = player_ref();
-      ++count;
-    }
-    if (more(*form)) {
-      where = region();
-      ++count;
-    }
-    part.range = form->range(close_strict(*form, "argument"));
-    if (count < 2) {
-      report(diag::wrong_arity(loc(form->head_range), "at", "a player and a region", count));
-      return std::nullopt;
-    }
-    if (!who || !where) return std::nullopt;
-    part.player = std::move(*who);
-    part.at = std::move(*where);
+    Cursor c(*this);
+    if (!forms::read_at(c, part)) return std::nullopt;
     return part;
   }
   if (kind() == TokenKind::lparen && !head_fits(Items::participation, peek_head())) {

@@ -23,48 +23,44 @@ std::optional<ir::ParamRef> param_form(Parser& p, ir::ParamType type) {
 }
 }  // namespace
 
-std::optional<ir::DecimalValue> Parser::decimal(What what) {
-  SourceRange start = tok().range;
-  if (kind() == TokenKind::number) {
-    auto n = number(what, false);
+namespace {
+// A number (read by `read_number`), a bare parameter name or `(HEAD :name N)`;
+// `expected` names them all when none is there.
+template <typename Value, typename ReadNumber, typename Expected>
+std::optional<Value> number_or_param(Parser& p, ir::ParamType type, std::string_view head, ReadNumber read_number,
+                                     Expected expected) {
+  SourceRange start = p.tok().range;
+  if (p.kind() == TokenKind::number) {
+    auto n = read_number();
     if (!n) return std::nullopt;
-    return ir::DecimalValue{*n, start};
+    return Value{*n, start};
   }
-  if (kind() == TokenKind::name) {
-    ir::ParamRef ref{std::string(tok().text), std::nullopt, start};
-    advance();
-    return ir::DecimalValue{std::move(ref), start};
+  if (p.kind() == TokenKind::name) {
+    ir::ParamRef ref{std::string(p.tok().text), std::nullopt, start};
+    p.advance();
+    return Value{std::move(ref), start};
   }
-  if (kind() == TokenKind::lparen && peek_head() == "decimal") {
-    auto ref = param_form(*this, ir::ParamType::decimal);
+  if (p.kind() == TokenKind::lparen && p.peek_head() == head) {
+    auto ref = param_form(p, type);
     if (!ref) return std::nullopt;
     SourceRange range = ref->range;
-    return ir::DecimalValue{std::move(*ref), range};
+    return Value{std::move(*ref), range};
   }
-  reject(fmt::format("a number or decimal parameter for {}", what.str()));
+  p.reject(expected());
   return std::nullopt;
+}
+}  // namespace
+
+std::optional<ir::DecimalValue> Parser::decimal(What what) {
+  return number_or_param<ir::DecimalValue>(
+      *this, ir::ParamType::decimal, "decimal", [&] { return number(what, false); },
+      [&] { return fmt::format("a number or decimal parameter for {}", what.str()); });
 }
 
 std::optional<ir::IntegerValue> Parser::integer_value(What what) {
-  SourceRange start = tok().range;
-  if (kind() == TokenKind::number) {
-    auto n = integer(what, 0, limits::kMaxPlayerCount);
-    if (!n) return std::nullopt;
-    return ir::IntegerValue{*n, start};
-  }
-  if (kind() == TokenKind::name) {
-    ir::ParamRef ref{std::string(tok().text), std::nullopt, start};
-    advance();
-    return ir::IntegerValue{std::move(ref), start};
-  }
-  if (kind() == TokenKind::lparen && peek_head() == "integer") {
-    auto ref = param_form(*this, ir::ParamType::integer);
-    if (!ref) return std::nullopt;
-    SourceRange range = ref->range;
-    return ir::IntegerValue{std::move(*ref), range};
-  }
-  reject(fmt::format("an integer or integer parameter for {}", what.str()));
-  return std::nullopt;
+  return number_or_param<ir::IntegerValue>(
+      *this, ir::ParamType::integer, "integer", [&] { return integer(what, 0, limits::kMaxPlayerCount); },
+      [&] { return fmt::format("an integer or integer parameter for {}", what.str()); });
 }
 
 std::optional<ir::Point> Parser::point() {
@@ -85,24 +81,6 @@ bool Cursor::bare_param(std::optional<ir::ParamRef>& out) {
 }
 
 std::optional<ir::ParamRef> Cursor::param_form(ir::ParamType type) { return sexpr::param_form(p_, type); }
-
-std::optional<ir::Point> Cursor::point_sum() {
-  auto form = p_.open(Items::point);
-  if (!form) return std::nullopt;
-  std::optional<ir::Point> lhs, rhs;
-  std::size_t count = 0;
-  while (p_.more(*form) && count < 2) {
-    (count == 0 ? lhs : rhs) = p_.point();
-    ++count;
-  }
-  SourceRange range = form->range(p_.close_strict(*form, "point"));
-  if (count < 2) {
-    p_.report(diag::wrong_arity(p_.loc(form->head_range), "+", "2 points", count));
-    return std::nullopt;
-  }
-  if (!lhs || !rhs) return std::nullopt;
-  return ir::Point{ir::PtSum{std::move(*lhs), std::move(*rhs)}, range};
-}
 
 // (pt ball) | (pt :x D :y D) | (pt :player REF)
 std::optional<ir::Point> Cursor::pt() {
@@ -128,24 +106,9 @@ std::optional<ir::Point> Cursor::pt() {
     if (*key == 2) player = p_.player_ref();
   }
   SourceRange range = form->range(args.finish());
-  if (args.seen(2)) {
-    if (args.seen(0) || args.seen(1)) {
-      p_.report(diag::conflicting_keywords(p_.loc(args.key_range(args.seen(0) ? 0 : 1)), "pt", ":player", ":x/:y"));
-      return std::nullopt;
-    }
-    if (!player) return std::nullopt;
-    return ir::Point{ir::PtPlayer{std::move(*player)}, range};
-  }
-  if (!args.seen(0) && !args.seen(1)) {
-    p_.report(diag::missing_alternative(p_.loc(form->head_range), "pt", ":x :y", ":player` or `ball"));
-    return std::nullopt;
-  }
-  if (!args.seen(0) || !args.seen(1)) {
-    p_.report(diag::missing_keyword(p_.loc(form->head_range), "pt", args.seen(0) ? ":y" : ":x"));
-    return std::nullopt;
-  }
-  if (!x || !y) return std::nullopt;
-  return ir::Point{ir::PtFixed{std::move(*x), std::move(*y)}, range};
+  const bool seen[3] = {args.seen(0), args.seen(1), args.seen(2)};
+  return forms::finish_pt(*this, seen, p_.loc(args.key_range(seen[0] ? 0 : 1)), p_.loc(form->head_range), "ball", x, y,
+                          player, range);
 }
 
 std::optional<ir::Object> Parser::object() {

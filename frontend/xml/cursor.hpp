@@ -41,6 +41,27 @@ class Cursor {
     }
     return r_.range(e_);
   }
+  template <typename F>
+  std::optional<SourceRange> positional(Kind, std::size_t n, std::string_view expected, F item) {
+    r_.no_attributes(e_);
+    std::size_t count = 0;
+    bool more = false;
+    Children children(r_, e_);
+    for (const XMLElement* child = children.next(); child != nullptr; child = children.next()) {
+      if (count == n) {
+        r_.flush_comments();
+        r_.report(diag::unexpected_argument(r_.loc(child), r_.what(child), form_name(e_->Name())));
+        more = true;
+        continue;
+      }
+      Cursor sub(r_, child);
+      item(count++, sub);
+    }
+    r_.flush_comments();
+    if (count < n) r_.report(diag::wrong_arity(r_.loc(e_), form_name(e_->Name()), expected, count));
+    if (count < n || more) return std::nullopt;
+    return r_.range(e_);
+  }
   Location head_loc() const { return r_.loc(e_); }
   static std::string form_name(std::string_view head) { return fmt::format("<{}>", head); }
   static std::string key_name(const XKey& key) {
@@ -72,7 +93,6 @@ class Cursor {
   }
   std::optional<ir::ParamRef> param_form(ir::ParamType type) { return r_.param_form(e_, type); }
   bool fits(Kind kind, std::string_view head) const { return r_.fits(kind, head); }
-  std::optional<ir::Point> point_sum() { return r_.point_sum(e_); }
   std::optional<ir::Point> pt() { return r_.pt(e_); }
 
   // Attributes: `mode`; `op` and `value`.
@@ -112,10 +132,12 @@ class Cursor::Keywords {
     return r_.integer_value(e_, args_.attribute(), args_.element(), key_what());
   }
   std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), key_what()); }
-  std::optional<ir::Object> object();
+  std::optional<ir::Object> object() { return r_.one_form(args_.element(), &Reader::object); }
   std::optional<ir::Point> point() { return r_.point_in(args_.element()); }
   std::optional<ir::Condition> condition() { return r_.condition_in(args_.element()); }
-  std::optional<ir::PlayerRef> player();
+  std::optional<ir::PlayerRef> player() {
+    return r_.one_form(args_.element(), [](Reader& r, const XMLElement* v) { return r.player_ref(v); });
+  }
   std::optional<ir::Number> number(bool non_negative) {
     return r_.number(e_, args_.attribute(), key_what(), non_negative);
   }

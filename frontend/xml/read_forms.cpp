@@ -13,22 +13,6 @@
 
 namespace setplay::xml {
 
-namespace {
-// Free text goes back between `(` and `)`: its parentheses must balance.
-std::optional<std::string> unbalanced(std::string_view text) {
-  std::size_t depth = 0;
-  for (char c : text) {
-    if (c == '(') ++depth;
-    if (c == ')') {
-      if (depth == 0) return std::string("a `)` closes nothing");
-      --depth;
-    }
-  }
-  if (depth > 0) return fmt::format("{} `(` never closed", depth);
-  return std::nullopt;
-}
-}  // namespace
-
 std::optional<ir::Setplay> Reader::setplay(const XMLElement* e) {
   Cursor c(*this, e);
   return forms::read_setplay(c);
@@ -58,20 +42,11 @@ std::optional<ir::FreeText> Reader::free_text(const XMLElement* holder) {
     }
   }
   flush_comments();
-  if (auto why = unbalanced(text)) {
+  if (auto why = lexical::paren_imbalance(text)) {
     report(diag::xml_unbalanced_free_text(loc(holder), *why));
     return std::nullopt;
   }
   return ir::FreeText{std::move(text), range(holder)};
-}
-
-std::optional<ir::PlayerRef> Cursor::Keywords::player() {
-  std::optional<ir::PlayerRef> out;
-  r_.one(args_.element(), [&](const XMLElement* v) {
-    out = r_.player_ref(v);
-    return out.has_value();
-  });
-  return out;
 }
 
 std::optional<ir::Participation> Reader::participation(const XMLElement* e) {
@@ -90,29 +65,8 @@ std::optional<ir::Participation> Reader::participation(const XMLElement* e) {
     part.player = std::move(*who);
     return part;
   }
-  no_attributes(e);
-  std::optional<ir::PlayerRef> who;
-  std::optional<ir::Region> where;
-  std::size_t count = 0;
-  Children children(*this, e);
-  for (const XMLElement* c = children.next(); c != nullptr; c = children.next()) {
-    ++count;
-    if (count == 1) {
-      who = player_ref(c);
-    } else if (count == 2) {
-      where = region(c);
-    } else {
-      flush_comments();
-      report(diag::unexpected_argument(loc(c), what(c), "<at>"));
-    }
-  }
-  if (count < 2) {
-    report(diag::wrong_arity(loc(e), "<at>", "a player and a region", count));
-    return std::nullopt;
-  }
-  if (!who || !where || count > 2) return std::nullopt;
-  part.player = std::move(*who);
-  part.at = std::move(*where);
+  Cursor c(*this, e);
+  if (!forms::read_at(c, part)) return std::nullopt;
   return part;
 }
 
@@ -121,27 +75,9 @@ std::optional<ir::Action> Reader::action(const XMLElement* e) {
   return forms::read_action(c);
 }
 
-std::optional<ir::Object> Cursor::Keywords::object() {
-  std::optional<ir::Object> out;
-  r_.one(args_.element(), [&](const XMLElement* v) {
-    out = r_.object(v);
-    return out.has_value();
-  });
-  return out;
-}
-
 std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
   Cursor c(*this, e);
   return forms::read_condition(c);
-}
-
-std::optional<ir::Condition> Reader::condition_in(const XMLElement* holder) {
-  std::optional<ir::Condition> out;
-  one(holder, [&](const XMLElement* v) {
-    out = condition(v);
-    return out.has_value();
-  });
-  return out;
 }
 
 std::string Cursor::word_fix(std::string_view word) {

@@ -6,10 +6,12 @@
 // read_forms.cpp and read_geometry.cpp. tinyxml2 stays private to this folder.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -66,9 +68,8 @@ class Reader {
   std::optional<ir::Point> point(const XMLElement* e);
   std::optional<ir::Region> region(const XMLElement* e);
   std::optional<ir::Object> object(const XMLElement* e);
-  // The point forms spelled apart from the s-expression ones (the others are
-  // read by forms/read_geometry.hpp).
-  std::optional<ir::Point> point_sum(const XMLElement* e);
+  // `<pt>`, spelled apart from `(pt ...)` (the other points are read by
+  // forms/read_geometry.hpp).
   std::optional<ir::Point> pt(const XMLElement* e);
   // `<comment>free text</comment>`: all its text, verbatim.
   std::optional<ir::FreeText> free_text(const XMLElement* holder);
@@ -77,14 +78,17 @@ class Reader {
   // Calls `value` with the one form inside `holder`; reports none or more.
   template <typename F>
   bool one(const XMLElement* holder, F value);
+  // The one form inside `holder`, read by `read(reader, element)`.
+  template <typename Read>
+  auto one_form(const XMLElement* holder, Read read) -> std::invoke_result_t<Read, Reader&, const XMLElement*>;
   // Calls `item` for every element inside `holder`; false when the list is
   // empty and may not be, or an item failed.
   template <typename F>
   bool list(const XMLElement* holder, bool allow_empty, F item);
   std::optional<ir::PlayerList> player_list(const XMLElement* holder, bool declaring = false);
-  std::optional<ir::Region> region_in(const XMLElement* holder);
-  std::optional<ir::Point> point_in(const XMLElement* holder);
-  std::optional<ir::Condition> condition_in(const XMLElement* holder);
+  std::optional<ir::Region> region_in(const XMLElement* holder) { return one_form(holder, &Reader::region); }
+  std::optional<ir::Point> point_in(const XMLElement* holder) { return one_form(holder, &Reader::point); }
+  std::optional<ir::Condition> condition_in(const XMLElement* holder) { return one_form(holder, &Reader::condition); }
 
   // Forms with positional children only (`and`, `seq`, `at`, `sum`) take no
   // attributes: each is reported.
@@ -218,6 +222,16 @@ bool Reader::one(const XMLElement* holder, F value) {
   }
   flush_comments();
   return ok;
+}
+
+template <typename Read>
+auto Reader::one_form(const XMLElement* holder, Read read) -> std::invoke_result_t<Read, Reader&, const XMLElement*> {
+  std::invoke_result_t<Read, Reader&, const XMLElement*> out;
+  one(holder, [&](const XMLElement* v) {
+    out = std::invoke(read, *this, v);
+    return out.has_value();
+  });
+  return out;
 }
 
 template <typename F>

@@ -1,7 +1,6 @@
 // Values in attributes: names, numbers, integers, and the decimal and integer
 // keywords that take a number, a bare parameter name or an inline parameter.
-#include <charconv>
-
+#include "../common/number_value.hpp"
 #include "../common/value_limits.hpp"
 #include "reader.hpp"
 
@@ -16,59 +15,42 @@ std::optional<std::string> Reader::name_value(const XMLElement* e, const XMLAttr
   return std::string(text);
 }
 
-std::optional<ir::Number> Reader::number(const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
-                                         bool non_negative) {
+namespace {
+// An attribute's number: its value, or nothing once a refusal is reported.
+template <typename IrValue, typename Check>
+std::optional<IrValue> checked_number(Reader& r, const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
+                                      std::string_view expected, Check check) {
   std::string_view text = trim_xml_space(a->Value());
-  Location at = loc_value(e, a);
+  Location at = r.loc_value(e, a);
   if (!is_setplay_number(text)) {
     if (looks_numeric(text)) {
-      report(diag::malformed_number(at, shorten(text)));
+      r.report(diag::malformed_number(at, shorten(text)));
     } else {
-      report(diag::wrong_value_kind(at, fmt::format("a number for {}", what.str()), fmt::format("`{}`", shorten(text))));
+      r.report(diag::wrong_value_kind(at, fmt::format("{} for {}", expected, what.str()), fmt::format("`{}`", shorten(text))));
     }
     return std::nullopt;
   }
-  ir::Number n{0, at.range};
-  std::string_view digits = text.front() == '+' ? text.substr(1) : text;
-  auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n.value);
-  (void)ptr;
-  if (ec != std::errc()) {
-    report(diag::number_out_of_range(at, what.str(), "representable as a 64-bit floating-point number", shorten(text)));
+  auto checked = check(text, at);
+  if (auto* d = std::get_if<Diagnostic>(&checked)) {
+    r.report(std::move(*d));
     return std::nullopt;
   }
-  if (non_negative && n.value < 0) {
-    report(diag::number_out_of_range(at, what.str(), "non-negative", text));
-    return std::nullopt;
-  }
-  if (n.value == 0) n.value = 0;  // no negative zero in the IR
-  return n;
+  return IrValue{std::get<0>(checked), at.range};
+}
+}  // namespace
+
+std::optional<ir::Number> Reader::number(const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
+                                         bool non_negative) {
+  return checked_number<ir::Number>(*this, e, a, what, "a number", [&](std::string_view text, const Location& at) {
+    return lexical::number_value(text, at, what, non_negative);
+  });
 }
 
 std::optional<ir::Integer> Reader::integer(const XMLElement* e, const XMLAttribute* a, const lexical::What& what,
                                            std::int64_t min, std::int64_t max) {
-  std::string_view text = trim_xml_space(a->Value());
-  Location at = loc_value(e, a);
-  if (!is_setplay_number(text)) {
-    if (looks_numeric(text)) {
-      report(diag::malformed_number(at, shorten(text)));
-    } else {
-      report(diag::wrong_value_kind(at, fmt::format("an integer for {}", what.str()), fmt::format("`{}`", shorten(text))));
-    }
-    return std::nullopt;
-  }
-  if (text.find_first_of(".eE") != std::string_view::npos) {
-    report(diag::expected_integer(at, what.str(), text));
-    return std::nullopt;
-  }
-  std::string_view digits = text.front() == '+' ? text.substr(1) : text;
-  ir::Integer n{0, at.range};
-  auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n.value);
-  (void)ptr;
-  if (ec != std::errc() || n.value < min || n.value > max) {
-    report(diag::number_out_of_range(at, what.str(), fmt::format("in {}..{}", min, max), shorten(text)));
-    return std::nullopt;
-  }
-  return n;
+  return checked_number<ir::Integer>(*this, e, a, what, "an integer", [&](std::string_view text, const Location& at) {
+    return lexical::integer_value(text, at, what, min, max);
+  });
 }
 
 std::optional<ir::ParamRef> Reader::param_form(const XMLElement* e, ir::ParamType type) {
@@ -97,40 +79,39 @@ std::optional<Value> number_or_name(Reader& r, const XMLElement* e, const XMLAtt
 }
 }  // namespace
 
-std::optional<ir::DecimalValue> Reader::decimal(const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
-                                                const lexical::What& what) {
-  if (a != nullptr) {
-    return number_or_name<ir::DecimalValue>(*this, e, a, [&] { return number(e, a, what, false); });
-  }
-  std::optional<ir::DecimalValue> out;
-  one(holder, [&](const XMLElement* v) {
-    if (std::string_view(v->Name()) != "decimal") {
-      report(diag::wrong_value_kind(loc(v), fmt::format("a `<decimal>` parameter for {}", what.str()), found(v)));
+namespace {
+// The keyword's attribute (a number or a bare name) or its element holding
+// `<HEAD name=.../>`.
+template <typename Value, typename ReadNumber>
+std::optional<Value> number_or_param(Reader& r, const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
+                                     ir::ParamType type, std::string_view head, std::string_view article,
+                                     const lexical::What& what, ReadNumber read_number) {
+  if (a != nullptr) return number_or_name<Value>(r, e, a, read_number);
+  std::optional<Value> out;
+  r.one(holder, [&](const XMLElement* v) {
+    if (std::string_view(v->Name()) != head) {
+      r.report(diag::wrong_value_kind(r.loc(v), fmt::format("{} `<{}>` parameter for {}", article, head, what.str()),
+                                      r.found(v)));
       return false;
     }
-    auto ref = param_form(v, ir::ParamType::decimal);
-    if (ref) out = ir::DecimalValue{*ref, ref->range};
+    auto ref = r.param_form(v, type);
+    if (ref) out = Value{*ref, ref->range};
     return ref.has_value();
   });
   return out;
 }
+}  // namespace
+
+std::optional<ir::DecimalValue> Reader::decimal(const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
+                                                const lexical::What& what) {
+  return number_or_param<ir::DecimalValue>(*this, e, a, holder, ir::ParamType::decimal, "decimal", "a", what,
+                                           [&] { return number(e, a, what, false); });
+}
 
 std::optional<ir::IntegerValue> Reader::integer_value(const XMLElement* e, const XMLAttribute* a,
                                                       const XMLElement* holder, const lexical::What& what) {
-  if (a != nullptr) {
-    return number_or_name<ir::IntegerValue>(*this, e, a, [&] { return integer(e, a, what, 0, limits::kMaxPlayerCount); });
-  }
-  std::optional<ir::IntegerValue> out;
-  one(holder, [&](const XMLElement* v) {
-    if (std::string_view(v->Name()) != "integer") {
-      report(diag::wrong_value_kind(loc(v), fmt::format("an `<integer>` parameter for {}", what.str()), found(v)));
-      return false;
-    }
-    auto ref = param_form(v, ir::ParamType::integer);
-    if (ref) out = ir::IntegerValue{*ref, ref->range};
-    return ref.has_value();
-  });
-  return out;
+  return number_or_param<ir::IntegerValue>(*this, e, a, holder, ir::ParamType::integer, "integer", "an", what,
+                                           [&] { return integer(e, a, what, 0, limits::kMaxPlayerCount); });
 }
 
 }  // namespace setplay::xml
