@@ -58,14 +58,7 @@ bool is_comment_line(std::string_view s) {
 }
 
 // The inside of `:comment (...)`: parentheses balance.
-bool is_free_text(std::string_view s) {
-  std::size_t depth = 0;
-  for (char c : s) {
-    if (c == '(') ++depth;
-    if (c == ')' && depth-- == 0) return false;
-  }
-  return depth == 0 && is_text(s);
-}
+bool is_free_text(std::string_view s) { return !lexical::paren_imbalance(s) && is_text(s); }
 
 std::int64_t unzigzag(std::uint64_t v) {
   return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);
@@ -298,26 +291,25 @@ class Decoder {
     }
   }
 
-  // The optional comment prefix; returns the node's own first byte.
-  std::uint8_t tag_after_comments(ir::Comments& out, std::string_view what) {
-    std::uint8_t t = byte(what);
-    if (t != spb::kCommented) return t;
-    if (stripped_) bad(pos_ - 1, what, "a stripped file has no comments");
-    comments(out);
-    t = byte(what);
-    if (t == spb::kCommented) bad(pos_ - 1, what, "two comment prefixes");
-    return t;
-  }
-  // The same for nodes that start with a varint (participants, parameters).
-  std::uint64_t varint_after_comments(ir::Comments& out, std::string_view what) {
-    const std::size_t start = pos_;
-    std::uint64_t v = varint(what);
+  // The optional comment prefix, then the node's own first byte (`byte`) or
+  // varint (participants, parameters: `varint`), read by `head`.
+  template <typename Head>
+  auto after_comments(ir::Comments& out, std::string_view what, Head head) {
+    std::size_t start = pos_;
+    auto v = (this->*head)(what);
     if (v != spb::kCommented) return v;
     if (stripped_) bad(start, what, "a stripped file has no comments");
     comments(out);
-    v = varint(what);
+    start = pos_;
+    v = (this->*head)(what);
     if (v == spb::kCommented) bad(start, what, "two comment prefixes");
     return v;
+  }
+  std::uint8_t tag_after_comments(ir::Comments& out, std::string_view what) {
+    return after_comments(out, what, &Decoder::byte);
+  }
+  std::uint64_t varint_after_comments(ir::Comments& out, std::string_view what) {
+    return after_comments(out, what, &Decoder::varint);
   }
 
   // ------------------------------------------------------------ scalars
@@ -567,6 +559,24 @@ class Decoder {
   }
 
   // ------------------------------------------------------------ actions
+  // The row a node's tag belongs to (forms.def's binary tags) and the variant
+  // within it; a form without arguments is its tag alone.
+  std::pair<syntax::FormId, unsigned> row_of(syntax::Kind kind, std::uint8_t t, std::size_t tag_at, std::string_view noun) {
+    const std::optional<syntax::FormId> row = syntax::form_of_tag(kind, t);
+    if (!row) stop(diag::binary_bad_tag(at(tag_at), noun, t));
+    return {*row, t - syntax::binary_tag(*row)};
+  }
+  // Names the node in its tag's trace field once it is read, however its
+  // reader returns.
+  template <typename Node>
+  struct NamedOnReturn {
+    Decoder& d;
+    std::size_t field;
+    const Node& node;
+    std::string_view (*name)(std::size_t);
+    ~NamedOnReturn() { d.describe(field, name(node.value.index())); }
+  };
+
   ir::Action action() {
     const std::size_t begin = pos_;
     ir::Action a = action_body();
@@ -578,21 +588,11 @@ class Decoder {
     ir::Action a;
     std::uint8_t t = tag_after_comments(a.comments, "an action tag");
     const std::size_t tag_at = pos_ - 1;
-    const std::size_t tag_field = last_field();
-    struct Describe {
-      Decoder& d;
-      std::size_t field;
-      const ir::Action& a;
-      ~Describe() { d.describe(field, action_name(a.value.index())); }
-    } describe_on_return{*this, tag_field, a};
-    // The row the tag belongs to (forms.def's binary tags) and the variant
-    // within it; a form without arguments is its tag alone.
+    NamedOnReturn named{*this, last_field(), a, &action_name};
     using F = syntax::FormId;
-    const std::optional<F> row = syntax::form_of_tag(syntax::Kind::action, t);
-    if (!row) stop(diag::binary_bad_tag(at(tag_at), "action", t));
-    if (syntax::emplace_empty(a.value, syntax::place_in_kind(*row))) return a;
-    const unsigned sub = t - syntax::binary_tag(*row);
-    switch (*row) {
+    const auto [row, sub] = row_of(syntax::Kind::action, t, tag_at, "action");
+    if (syntax::emplace_empty(a.value, syntax::place_in_kind(row))) return a;
+    switch (row) {
       case F::pos: a.value = ir::ActPos{region()}; break;
       case F::bto: {
         ir::ActBto bto;
@@ -652,23 +652,16 @@ class Decoder {
     ir::Condition c;
     std::uint8_t t = tag_after_comments(c.comments, "a condition tag");
     const std::size_t tag_at = pos_ - 1;
-    struct Describe {
-      Decoder& d;
-      std::size_t field;
-      const ir::Condition& c;
-      ~Describe() { d.describe(field, condition_name(c.value.index())); }
-    } describe_on_return{*this, last_field(), c};
+    NamedOnReturn named{*this, last_field(), c, &condition_name};
     using F = syntax::FormId;
-    const std::optional<F> row = syntax::form_of_tag(syntax::Kind::condition, t);
-    if (!row) stop(diag::binary_bad_tag(at(tag_at), "condition", t));
-    if (syntax::emplace_empty(c.value, syntax::place_in_kind(*row))) return c;
-    const unsigned sub = t - syntax::binary_tag(*row);
+    const auto [row, sub] = row_of(syntax::Kind::condition, t, tag_at, "condition");
+    if (syntax::emplace_empty(c.value, syntax::place_in_kind(row))) return c;
     auto comparison = [&] {
       ir::Comparison cmp;
       cmp.op = static_cast<ir::CompareOp>(sub);
       const std::size_t value_at = pos_;
       cmp.value.value = unzigzag(varint("a comparison value"));
-      const std::string_view subject = syntax::form(*row).head;
+      const std::string_view subject = syntax::form(row).head;
       const std::int64_t min = limits::comparison_minimum(subject);
       if (cmp.value.value < min || cmp.value.value > limits::kMaxCount) {
         bad(value_at, fmt::format("`{}` value", subject),
@@ -682,7 +675,7 @@ class Decoder {
       for (std::size_t i = 0; i < n; ++i) cs.push_back(condition());
       return cs;
     };
-    switch (*row) {
+    switch (row) {
       case F::playm: c.value = ir::CondPlayMode{static_cast<ir::PlayMode>(sub), {}}; break;
       case F::time: c.value = ir::CondTime{comparison()}; break;
       case F::our_goals: c.value = ir::CondOurGoals{comparison()}; break;

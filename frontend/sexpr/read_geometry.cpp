@@ -112,7 +112,6 @@ std::optional<ir::Point> Cursor::pt() {
 }
 
 std::optional<ir::Object> Parser::object() {
-  SourceRange start = tok().range;
   if (kind() == TokenKind::lparen) {
     std::string_view head = peek_head();
     if (head == "ball" || head == "oppGoal" || head == "ownGoal") {
@@ -127,7 +126,6 @@ std::optional<ir::Object> Parser::object() {
   auto p = player_ref();
   if (!p) return std::nullopt;
   SourceRange range = p->range;
-  (void)start;
   return ir::Object{std::move(*p), range};
 }
 
