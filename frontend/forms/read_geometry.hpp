@@ -33,10 +33,10 @@ std::optional<ir::Point> finish_pt(C& c, const bool (&seen)[3], Location conflic
                                    std::optional<ir::DecimalValue>& y, std::optional<ir::PlayerRef>& player,
                                    SourceRange range) {
   const auto& keys = syntax::form(FormId::pt).keys;
-  const std::string name = C::form_name("pt");
+  auto name = [] { return C::form_name("pt"); };  // only a message needs it
   if (seen[2]) {
     if (seen[0] || seen[1]) {
-      c.report(diag::conflicting_keywords(conflict_at, name, C::key_name(keys[2]),
+      c.report(diag::conflicting_keywords(conflict_at, name(), C::key_name(keys[2]),
                                           fmt::format("{}/{}", C::key_name(keys[0]), C::key_name(keys[1]))));
       return std::nullopt;
     }
@@ -45,9 +45,9 @@ std::optional<ir::Point> finish_pt(C& c, const bool (&seen)[3], Location conflic
   }
   if (!seen[0] || !seen[1]) {
     if (seen[0] || seen[1]) {
-      c.report(diag::missing_keyword(head, name, C::key_name(keys[seen[0] ? 1 : 0])));
+      c.report(diag::missing_keyword(head, name(), C::key_name(keys[seen[0] ? 1 : 0])));
     } else {
-      c.report(diag::missing_alternative(head, name, fmt::format("{} {}", C::key_name(keys[0]), C::key_name(keys[1])),
+      c.report(diag::missing_alternative(head, name(), fmt::format("{} {}", C::key_name(keys[0]), C::key_name(keys[1])),
                                          fmt::format("{}` or `{}", C::key_name(keys[2]), ball)));
     }
     return std::nullopt;
