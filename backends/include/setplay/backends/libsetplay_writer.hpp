@@ -15,10 +15,11 @@
 namespace setplay {
 
 // What the library cannot express, as errors with a fix-it or a note saying
-// how (no `:id`, `(clear)`, `(true)`, a role that prefixes another,
-// `(ptVar)` in `:parameters`, `)` in `:comment`, a time that is not a whole
-// number, a step id above 65535), and as a note the `;` comments the dialect
-// drops. One check spans everything that is written out together (a file of
+// how (no `:id`, `(clear)`, a role that prefixes another, `(ptVar)` in
+// `:parameters`, a time that is not a whole number, a step id above 65535),
+// and as notes what the dialect writes otherwise with the same meaning: the
+// `;` comments it drops, the `(true)` / `(false)` it folds away, the `(` `)`
+// of `:comment` it writes as `[` `]`. One check spans everything that is written out together (a file of
 // fmt, the merged inputs of convert, the files of decode): SP1301's fix-it
 // suggests an id that no setplay of it uses, so the findings wait for
 // finish(), when every id is known. fmt feeds it a setplay at a time.
