@@ -15,6 +15,7 @@ mkdir -p "$OUT/findings"
 cmake --build "$BUILD" -j2 --target libsetplay_check libsetplay_diff  # libsetplay_diff is not in the default build
 /usr/bin/time -f "check: %e s, %M KB" nice -n 5 "$BUILD/tests/compat/libsetplay_check" --work "$OUT/check" \
   --generated 10000 "$ROOT/../shared/corpus" "$ROOT/tests/compat/cases" "$ROOT"/tests/compat/regressions/*.setplay \
-  --must-write "$ROOT/examples" | tail -n 40
+  --refused-with SP1304 "$ROOT/examples/defend-opp-corner.setplay" \
+  --refused-with SP1313 "$ROOT/examples/freekick-parametric.setplay" --must-write "$ROOT/examples" | tail -n 40
 /usr/bin/time -f "campaign: %e s, %M KB" nice -n 5 "$BUILD/tests/compat/libsetplay_diff" --inputs "$INPUTS" \
   --generated 500 --out "$OUT/findings" "$ROOT"/examples/*.setplay "$ROOT"/tests/compat/cases/*.setplay

@@ -42,20 +42,16 @@ if(EXISTS ${SETPLAY_ORACLE_DIR}/src/lib.h)
   # The campaign's findings that hold now (regressions/left/ holds those left,
   # docs/compat.md): checked with the rest.
   file(GLOB compat_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.setplay)
-  # The examples `--dialect libsetplay` must write, all but three that use what the
-  # library cannot express (docs/compat.md): `)` in `:comment`, `(clear)`, `(true)`
-  # / `(false)`, `(ptVar)` in `:parameters`; those it refuses, and are checked as
-  # any other file.
-  file(GLOB compat_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.setplay)
-  set(compat_refused defend-opp-corner freekick-parametric playon-corner-hold)
-  list(TRANSFORM compat_refused PREPEND ${PROJECT_SOURCE_DIR}/examples/)
-  list(TRANSFORM compat_refused APPEND .setplay)
-  list(REMOVE_ITEM compat_examples ${compat_refused})
+  # Every example `--dialect libsetplay` must write, and the output load, but
+  # two that are the examples' one use of what the library cannot express
+  # (docs/compat.md): those it must refuse with that code alone.
+  set(compat_refused --refused-with SP1304 ${PROJECT_SOURCE_DIR}/examples/defend-opp-corner.setplay
+                     --refused-with SP1313 ${PROJECT_SOURCE_DIR}/examples/freekick-parametric.setplay)
   # 10,000 generated playbooks in two halves, which `ctest -j2` runs side by side.
   add_test(NAME compat/oracle-differential-generated
            COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated --generated 5000
                    ${SETPLAY_CORPUS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cases ${compat_regressions} ${compat_refused}
-                   --must-write ${compat_examples})
+                   --must-write ${PROJECT_SOURCE_DIR}/examples)
   add_test(NAME compat/oracle-differential-generated-2
            COMMAND libsetplay_check --work ${CMAKE_CURRENT_BINARY_DIR}/check-generated-2 --generated 5000
                    --first-seed 5001)

@@ -10,13 +10,18 @@
 //      library loads it;
 //   3  the library loads it  =>  `fmt --dialect libsetplay` writes it (or
 //      refuses `(ptVar)` in `:parameters`, SP1313), and the output loads with
-//      the same write(); any output it writes for a file `lint` accepts loads.
+//      the same write(); any output it writes for a file `lint` accepts loads;
+//      every example it writes, and the output loads, but those of
+//      --refused-with, which it refuses with that code alone.
 //
-//   libsetplay_check --work DIR [--generated N] [--first-seed S] INPUT... [--must-write INPUT...]
+//   libsetplay_check --work DIR [--generated N] [--first-seed S] INPUT...
+//                    [--refused-with CODE FILE]... [--must-write INPUT...]
 //
 // INPUTs are files or folders (every *.setplay below); those after
 // --must-write (the examples) `fmt --dialect libsetplay` must write, and the
-// output must load, whether or not the library loads the input. N playbooks of
+// output must load, whether or not the library loads the input. A FILE of
+// --refused-with (an example that uses what the library cannot express) it
+// must refuse, with errors of that CODE and no other. N playbooks of
 // tests/support's generator (seeds S..S+N-1, as setplay_irgen_dump writes
 // them) are written into DIR and checked too. A process per file, as the
 // script makes, costs ~0.3 s under ASan; here a file costs milliseconds, so
@@ -52,6 +57,7 @@ struct Case {
   std::string path;
   std::string origin;
   bool must_write = false;  // after --must-write: fmt --dialect libsetplay must write it, and the output load
+  std::string refused_with;  // --refused-with: fmt --dialect libsetplay must refuse it with this code alone
 };
 
 std::string read_text(const std::string& path) {
@@ -110,11 +116,13 @@ LibraryResult load_unless_crashed(const std::string& text, bool crashed) {
 }
 
 // The disagreements of one file, each as "KIND<TAB>why".
-std::vector<std::string> check(const std::string& path, bool must_write, const std::string& scratch,
-                               const setplay::compat::Reporter& at, LibraryCrashes crashed) {
+std::vector<std::string> check(const Case& input, const std::string& scratch, const setplay::compat::Reporter& at,
+                               LibraryCrashes crashed) {
   using setplay::DiagnosticKind;
   using setplay::Severity;
   std::vector<std::string> found;
+  const std::string& path = input.path;
+  const bool must_write = input.must_write;
   const std::string text = read_text(path);
   at.stage(kLibrary);
   const LibraryResult o = load_unless_crashed(text, crashed.on_input);
@@ -146,6 +154,18 @@ std::vector<std::string> check(const std::string& path, bool must_write, const s
   Collecting said;
   at.stage(kFormat);
   auto formatted = setplay::driver::format({path}, options, sources, said);
+  if (!input.refused_with.empty()) {
+    const bool other = std::any_of(said.found.begin(), said.found.end(), [&](const setplay::Diagnostic& d) {
+      return d.severity == Severity::error && d.code() != input.refused_with;
+    });
+    if (formatted.outcome == setplay::driver::Outcome::ok || other ||
+        !std::any_of(said.found.begin(), said.found.end(),
+                     [&](const setplay::Diagnostic& d) { return d.code() == input.refused_with; })) {
+      found.push_back("3	fmt --dialect libsetplay does not refuse it with " + input.refused_with + " alone: " +
+                      describe(said.found));
+    }
+    return found;
+  }
   if (prefix || wraps) {
     if (formatted.outcome == setplay::driver::Outcome::ok) {
       found.push_back("3\tfmt --dialect libsetplay writes a file the library misreads (SP1308/SP1317)");
@@ -215,6 +235,7 @@ int main(int argc, char** argv) {
   std::string work;
   std::uint64_t generated = 0, first_seed = 1;
   std::vector<std::pair<std::string, bool>> roots;
+  std::vector<std::pair<std::string, std::string>> refused;  // file, code
   bool must_write = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -225,6 +246,9 @@ int main(int argc, char** argv) {
       generated = std::strtoull(value().c_str(), nullptr, 10);
     } else if (a == "--first-seed") {
       first_seed = std::strtoull(value().c_str(), nullptr, 10);
+    } else if (a == "--refused-with") {
+      const std::string code = value();
+      refused.emplace_back(value(), code);
     } else if (a == "--must-write") {
       must_write = true;
     } else {
@@ -237,6 +261,17 @@ int main(int argc, char** argv) {
       return 2;
     }
     collect(root, write, cases);
+  }
+  for (const auto& [file, code] : refused) {
+    if (!fs::is_regular_file(file)) {
+      std::cerr << "libsetplay_check: no such file: " << file << '\n';
+      return 2;
+    }
+    // An example given twice (a folder after --must-write) is checked as refused.
+    cases.erase(std::remove_if(cases.begin(), cases.end(),
+                               [&](const Case& c) { return fs::equivalent(c.path, file); }),
+                cases.end());
+    cases.push_back({file, file, false, code});
   }
   if (work.empty()) {
     std::cerr << "libsetplay_check: no --work DIR\n";
@@ -282,8 +317,8 @@ int main(int argc, char** argv) {
   };
   auto each = [&](std::uint64_t i, const setplay::compat::Reporter& report) {
     const auto c = library_crashes.find(i);
-    for (const std::string& d : check(cases[i].path, cases[i].must_write, work + "/out-" + std::to_string(i) + ".setplay",
-                                      report, c == library_crashes.end() ? LibraryCrashes{} : c->second)) {
+    for (const std::string& d : check(cases[i], work + "/out-" + std::to_string(i) + ".setplay", report,
+                                      c == library_crashes.end() ? LibraryCrashes{} : c->second)) {
       report.line(std::to_string(i) + '\t' + d);
     }
   };
