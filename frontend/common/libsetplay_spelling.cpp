@@ -51,6 +51,8 @@ class Scan {
         if (i > begin_ && i + 1 < end_ && is_word(text_[i - 1]) && is_word(text_[i + 1])) line_join(i);
       } else if (c == ':' && text_.substr(i, 8) == ":version" && !is_word(at(i + 8))) {
         version(i + 8);
+      } else if (c == ':' && text_.substr(i, 7) == ":number" && !is_word(at(i + 7))) {
+        player_number(i + 7);
       } else if (c == '(' && (head_is(i, "rec") || head_is(i, "triang"))) {
         region_points(i);
       }
@@ -126,6 +128,19 @@ class Scan {
         return;
       }
     }
+  }
+
+  // `(player :team T :number N)`: N is an unsigned integer to the library
+  // (a bare jersey number is not), so `+7` and `-0` fail there.
+  void player_number(std::size_t i) {
+    while (i < end_ && is_blank(text_[i])) ++i;
+    std::size_t e = i;
+    while (e < end_ && is_word(text_[e])) ++e;
+    if (e - i < 2 || (text_[i] != '+' && text_[i] != '-')) return;
+    if (!std::all_of(text_.begin() + i + 1, text_.begin() + e, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; })) {
+      return;  // not a number: the reader reported it
+    }
+    note(text_[i] == '+' ? Kind::plus_sign : Kind::unsigned_spelling, i, e, ":number");
   }
 
   void numbers() {
