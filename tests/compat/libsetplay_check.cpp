@@ -211,7 +211,7 @@ std::vector<std::string> check(const Case& input, const std::string& scratch, co
 
 void collect(const std::string& root, bool must_write, std::vector<Case>& cases) {
   if (fs::is_regular_file(root)) {
-    cases.push_back({root, root, must_write});
+    cases.push_back({root, root, must_write, {}});
     return;
   }
   std::vector<std::string> found;
@@ -219,7 +219,7 @@ void collect(const std::string& root, bool must_write, std::vector<Case>& cases)
     if (e.is_regular_file() && e.path().extension() == ".setplay") found.push_back(e.path().string());
   }
   std::sort(found.begin(), found.end());
-  for (const auto& p : found) cases.push_back({p, p, must_write});
+  for (const auto& p : found) cases.push_back({p, p, must_write, {}});
 }
 
 }  // namespace
@@ -282,7 +282,7 @@ int main(int argc, char** argv) {
     for (std::uint64_t seed = first_seed; seed < first_seed + generated; ++seed) {
       const std::string path = work + "/gen-" + std::to_string(seed) + ".setplay";
       std::ofstream(path, std::ios::binary) << setplay::write_sexpr(setplay::testing::generate_playbook(seed));
-      cases.push_back({path, "generated playbook, seed " + std::to_string(seed), false});
+      cases.push_back({path, "generated playbook, seed " + std::to_string(seed), false, {}});
     }
   }
 
