@@ -186,6 +186,17 @@ std::string classify(const ToolResult& t, const LibraryResult& o) {
                      t.first_compat, o.loads ? "OK" : o.failure);
 }
 
+// The text as the library reads it: its lines joined with no separator, a
+// TAB a blank (the oracle's README).
+std::string as_library_joins(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (c != '\n' && c != '\r') out += c == '\t' ? ' ' : c;
+  }
+  return out;
+}
+
 struct Campaign {
   std::vector<std::string> seeds;
   std::uint64_t base_seed = 1;
@@ -224,7 +235,13 @@ struct Campaign {
     LibraryResult o = library_load(text);
     stage(kTool);
     ToolResult t = tool_check(text);
-    if (o.loads && !t.first_reading_error.empty()) record(1, classify(t, o), i, text);
+    if (o.loads && !t.first_reading_error.empty()) {
+      // A line break inside a token (`:numbe⏎r`) the library reads joined and
+      // setplaytool as white space (a language decision, docs/compat.md): said
+      // so where setplaytool reads the joined text without a reading error.
+      const bool join = text.find('\n') != std::string::npos && tool_check(as_library_joins(text)).first_reading_error.empty();
+      record(1, (join ? "line break inside a token, " : "") + classify(t, o), i, text);
+    }
     if (t.first_error.empty() && t.first_compat.empty() && !o.loads) record(2, classify(t, o), i, text);
     if (!t.read_clean) return;
     stage(kDialect);
