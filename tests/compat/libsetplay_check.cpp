@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -127,8 +128,13 @@ std::vector<std::string> check(const Case& input, const std::string& scratch, co
   at.stage(kLibrary);
   const LibraryResult o = load_unless_crashed(text, crashed.on_input);
   at.stage(kLint);
-  const auto plain = lint(path, false);
+  // `lint` is `lint --compat libsetplay` without its SP13xx: the option only
+  // adds the spelling notes after reading and the compat pass
+  // (driver/src/lint.cpp), so one run gives both, a third of the check's time.
   const auto compat = lint(path, true);
+  std::vector<setplay::Diagnostic> plain;
+  std::copy_if(compat.begin(), compat.end(), std::back_inserter(plain),
+               [](const setplay::Diagnostic& d) { return !is_compat(d); });
 
   std::vector<setplay::Diagnostic> errors;
   for (const auto& d : plain) {

@@ -204,8 +204,11 @@ def main():
         origin = dict(cases)
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
             verdicts = dict(zip(paths, pool.map(oracle.run, paths)))
-        plain = lint_batch(tool, [], paths)
+        # `lint` is `lint --compat libsetplay` without its SP13xx: the option only
+        # adds the spelling notes after reading and the compat pass
+        # (driver/src/lint.cpp), so one run gives both.
         compat = lint_batch(tool, ["--compat", "libsetplay"], paths)
+        plain = {p: [d for d in ds if not str(d.get("code", "")).startswith("SP13")] for p, ds in compat.items()}
 
         disagreements = []
 
