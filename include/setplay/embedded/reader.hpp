@@ -33,20 +33,27 @@ struct Status {
   uint32_t strings = 0;  // the string table's size, to check indices against
 };
 
-// A bounds-checked cursor over [pos, end) that shares one Status.
+// What every cursor of one playbook shares: the bytes and the sticky status.
+// Cursors point at it rather than carry both, so that a cursor is two
+// offsets and a pointer (the many copies of cursors are most of the code).
+struct Shared {
+  const uint8_t* data = nullptr;
+  Status status;
+};
+
+// A bounds-checked cursor over [pos, end) of the shared bytes.
 class Cursor {
  public:
   Cursor() = default;
-  Cursor(const uint8_t* data, uint32_t pos, uint32_t end, Status* status)
-      : data_(data), pos_(pos), end_(end), status_(status) {}
+  Cursor(Shared* shared, uint32_t pos, uint32_t end) : shared_(shared), pos_(pos), end_(end) {}
 
-  bool ok() const { return status_ != nullptr && status_->error == Error::none; }
+  bool ok() const { return shared_ != nullptr && shared_->status.error == Error::none; }
   uint32_t pos() const { return pos_; }
   uint32_t end() const { return end_; }
   bool at_end() const { return pos_ >= end_; }
 
   void fail(Error e, uint32_t at) {
-    if (ok()) *status_ = Status{e, at};
+    if (ok()) shared_->status = Status{e, at};
     pos_ = end_;
   }
   uint8_t byte() {
@@ -54,7 +61,7 @@ class Cursor {
       fail(Error::truncated, pos_);
       return 0;
     }
-    return data_[pos_++];
+    return shared_->data[pos_++];
   }
   uint64_t varint() {
     const uint32_t start = pos_;
@@ -82,7 +89,7 @@ class Cursor {
   uint32_t index() {
     const uint32_t start = pos_;
     uint64_t v = varint();
-    if (ok() && v >= status_->strings) fail(Error::bad_value, start);
+    if (ok() && v >= strings()) fail(Error::bad_value, start);
     return static_cast<uint32_t>(v);
   }
   void skip(uint64_t n) {
@@ -98,9 +105,9 @@ class Cursor {
     uint64_t size = varint();
     if (size > end_ - pos_) {
       fail(Error::truncated, start);
-      return Cursor(data_, end_, end_, status_);
+      return Cursor(shared_, end_, end_);
     }
-    Cursor inner(data_, pos_, pos_ + static_cast<uint32_t>(size), status_);
+    Cursor inner(shared_, pos_, pos_ + static_cast<uint32_t>(size));
     pos_ += static_cast<uint32_t>(size);
     return inner;
   }
@@ -108,14 +115,14 @@ class Cursor {
   void expect_end() {
     if (ok() && !at_end()) fail(Error::trailing, pos_);
   }
-  const uint8_t* data() const { return data_; }
-  Status* status() const { return status_; }
+  const uint8_t* data() const { return shared_ != nullptr ? shared_->data : nullptr; }
+  // The string table's size (0 before it is read, and after an error).
+  uint32_t strings() const { return shared_ != nullptr ? shared_->status.strings : 0; }
 
  private:
-  const uint8_t* data_ = nullptr;
+  Shared* shared_ = nullptr;
   uint32_t pos_ = 0;
   uint32_t end_ = 0;
-  Status* status_ = nullptr;
 };
 
 // What a value slot holds: the node's first byte (a tag) and where it is.
@@ -188,7 +195,7 @@ inline Player player_of(uint64_t v, Cursor& c, uint32_t at) {
   p.is_role = (v & 1) == 0;
   if (p.is_role) {
     p.role = static_cast<uint32_t>(v >> 1);
-    if (c.ok() && c.status() != nullptr && p.role >= c.status()->strings) c.fail(Error::bad_value, at);
+    if (c.ok() && p.role >= c.strings()) c.fail(Error::bad_value, at);
     return p;
   }
   p.team = static_cast<uint8_t>((v >> 1) & 3);
@@ -556,7 +563,7 @@ struct Setplay {
     for (uint32_t i = 0; i < parameter_count && c.ok(); ++i) {
       const uint32_t p_at = c.pos();
       const uint64_t v = detail::head_varint(c);
-      if (c.ok() && (v == 0 || ((v - 1) >> 2) >= status_strings(c))) c.fail(Error::bad_value, p_at);
+      if (c.ok() && (v == 0 || ((v - 1) >> 2) >= c.strings())) c.fail(Error::bad_value, p_at);
     }
     players_ = c;
     detail::skip(c, detail::kPlist);
@@ -569,7 +576,6 @@ struct Setplay {
     c.expect_end();
   }
   List<Step> steps() const { return List<Step>(steps_, step_count); }
-  static uint32_t status_strings(const Cursor& c) { return c.status()->strings; }
 };
 
 class Playbook {
@@ -582,17 +588,16 @@ class Playbook {
   // Checks the header, the CRC and the whole structure. False on any problem;
   // error() says what and where.
   bool open(const uint8_t* data, size_t size) {
-    status_ = Status{};
-    data_ = data;
+    shared_ = Shared{data, Status{}};
     have_strings_ = have_setplays_ = false;
     string_count_ = setplay_count_ = 0;
     if (size < 4 || size > spb::kMaxFileSize || data[0] != spb::kMagic[0] || data[1] != spb::kMagic[1] ||
         data[2] != spb::kMagic[2] || data[3] != spb::kMagic[3]) {
-      status_ = Status{Error::bad_magic, 0};
+      shared_.status = Status{Error::bad_magic, 0};
       return false;
     }
     const auto n = static_cast<uint32_t>(size);
-    Cursor c(data, 4, n, &status_);
+    Cursor c(&shared_, 4, n);
     if (c.byte() != spb::kMajor) {
       c.fail(Error::version, 4);
       return false;
@@ -619,7 +624,7 @@ class Playbook {
       c.fail(Error::checksum, payload_end);
       return false;
     }
-    Cursor payload(data, c.pos(), payload_end, &status_);
+    Cursor payload(&shared_, c.pos(), payload_end);
     unsigned last = 0;
     while (!payload.at_end() && payload.ok()) {
       const uint32_t id_at = payload.pos();
@@ -630,7 +635,7 @@ class Playbook {
       if (id == spb::kSectionStrings) {
         strings_ = section;
         string_count_ = section.count();
-        status_.strings = string_count_;
+        shared_.status.strings = string_count_;
         have_strings_ = true;
         for (uint32_t i = 0; i < string_count_ && section.ok(); ++i) section.skip(section.varint());
         section.expect_end();
@@ -650,12 +655,12 @@ class Playbook {
         section.expect_end();
       }
     }
-    if (ok() && !have_setplays_) status_ = Status{Error::bad_value, payload_end};
+    if (ok() && !have_setplays_) shared_.status = Status{Error::bad_value, payload_end};
     return ok();
   }
 
-  bool ok() const { return status_.error == Error::none; }
-  Status error() const { return status_; }
+  bool ok() const { return shared_.status.error == Error::none; }
+  Status error() const { return shared_.status; }
   bool stripped() const { return stripped_ != 0; }
   uint32_t setplay_count() const { return setplay_count_; }
   uint32_t string_count() const { return string_count_; }
@@ -689,13 +694,12 @@ class Playbook {
     c.count();
     for (uint32_t i = 0; i < index; ++i) c.skip(c.varint());
     size = static_cast<uint32_t>(c.varint());
-    text = reinterpret_cast<const char*>(data_ + c.pos());
+    text = reinterpret_cast<const char*>(shared_.data + c.pos());
     return c.ok() && size <= c.end() - c.pos();
   }
 
  private:
-  const uint8_t* data_ = nullptr;
-  Status status_;
+  Shared shared_;  // mutable through the cursors, which point at it
   Cursor strings_, setplays_;
   uint32_t string_count_ = 0, setplay_count_ = 0;
   uint8_t stripped_ = 0;
