@@ -8,8 +8,8 @@ its read-only data, and its worst-case stack depth, from GCC's
 has no recursion (its skipper keeps an explicit stack), so the deepest path
 through the call graph is a bound.
 
-The goal is 4 KiB of code on each target. A target fails above its CEILING:
-the goal where it is met, a guard against growth where it is not yet.
+The goal is 4 KiB of code on each target, met on both: a target fails above
+it.
 
 usage: embedded_code_size.py CXX INCLUDE_DIR FIRMWARE_CPP"""
 import os
@@ -20,7 +20,6 @@ import sys
 import tempfile
 
 GOAL = 4096
-CEILING = {"x86-64": 4608, "cortex-m4": GOAL}
 ARM_CXX = "arm-none-eabi-g++"
 FLAGS = ["-std=c++17", "-Os", "-fno-exceptions", "-fno-rtti", "-ffunction-sections", "-fdata-sections",
          "-Wall", "-Wextra", "-Werror"]
@@ -79,9 +78,9 @@ def measure(target, cxx, extra, include, source, tmp):
     for size, name in sorted(code, reverse=True):
         print(f"{size:6d}  {name}")
     verdict = "met" if total <= GOAL else "NOT met"
-    print(f"{target}: embedded reader code {total} bytes (goal {GOAL}: {verdict}; ceiling {CEILING[target]}), "
+    print(f"{target}: embedded reader code {total} bytes (goal {GOAL}: {verdict}), "
           f"read-only data {data} bytes, worst-case stack {stack} bytes")
-    return 0 < total <= CEILING[target]
+    return 0 < total <= GOAL
 
 
 def main():

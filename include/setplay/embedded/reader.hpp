@@ -89,31 +89,20 @@ class Cursor {
   uint32_t index() {
     const uint32_t start = pos_;
     uint64_t v = varint();
-    if (ok() && v >= strings()) fail(Error::bad_value, start);
+    if (v >= strings()) fail(Error::bad_value, start);  // after an error, fail() keeps the first
     return static_cast<uint32_t>(v);
   }
-  void skip(uint64_t n) {
-    if (n > end_ - pos_) {
-      fail(Error::truncated, pos_);
-      return;
-    }
-    pos_ += static_cast<uint32_t>(n);
-  }
-  // The next `size`-prefixed block as its own cursor; this one moves past it.
+  // The next `size`-prefixed block (a string, a section, a step) as its own
+  // cursor; this one moves past it. A size past the end fails, as a count does.
   Cursor block() {
-    const uint32_t start = pos_;
-    uint64_t size = varint();
-    if (size > end_ - pos_) {
-      fail(Error::truncated, start);
-      return Cursor(shared_, end_, end_);
-    }
-    Cursor inner(shared_, pos_, pos_ + static_cast<uint32_t>(size));
-    pos_ += static_cast<uint32_t>(size);
+    const uint32_t size = count();
+    Cursor inner(shared_, pos_, pos_ + size);
+    pos_ += size;
     return inner;
   }
   // A block must be read to its end: bytes left over are an error.
   void expect_end() {
-    if (ok() && !at_end()) fail(Error::trailing, pos_);
+    if (!at_end()) fail(Error::trailing, pos_);
   }
   const uint8_t* data() const { return shared_ != nullptr ? shared_->data : nullptr; }
   // The string table's size (0 before it is read, and after an error).
@@ -143,6 +132,7 @@ struct Number {
   int64_t mantissa = 0;
   int32_t exponent = 0;
   bool is_param = false;
+  uint8_t form = 0;  // the first byte as stored (spb::kNum*), which says how it was written
   uint32_t param = 0;
   // Good enough for a robot (not the correctly rounded double the decoder gives).
   double approx() const {
@@ -164,11 +154,12 @@ enum Kind : uint8_t { kEnd, kDec, kPoint, kRegion, kPlist, kPlayer, kStr, kCond,
 
 inline Number number(Cursor& c) {
   Number n;
-  uint8_t b = c.byte();
+  const uint8_t b = c.byte();
+  n.form = b;
   if (b < spb::kNumSmallLimit) {  // halves: an even `twice` is an integer, an odd one ends in .5
     const int twice = b - spb::kNumSmallBias;
     n.exponent = -(twice & 1);
-    n.mantissa = (twice & 1) != 0 ? twice * 5 : twice / 2;
+    n.mantissa = (twice & 1) != 0 ? twice * 5 : twice >> 1;  // exact: `twice` is even
   } else if (b < spb::kNumInteger) {
     n.mantissa = spb::kNumBigBase + ((b - spb::kNumBig) << 8 | c.byte());
   } else if (b <= spb::kNumDecimal) {  // an integer, tenths or digits: a zigzag mantissa first
@@ -195,7 +186,7 @@ inline Player player_of(uint64_t v, Cursor& c, uint32_t at) {
   p.is_role = (v & 1) == 0;
   if (p.is_role) {
     p.role = static_cast<uint32_t>(v >> 1);
-    if (c.ok() && p.role >= c.strings()) c.fail(Error::bad_value, at);
+    if (p.role >= c.strings()) c.fail(Error::bad_value, at);
     return p;
   }
   p.team = static_cast<uint8_t>((v >> 1) & 3);
@@ -329,12 +320,10 @@ inline void skip(Cursor& c, uint8_t kind) {
       const uint32_t at = c.pos();
       player_of(c.varint(), c, at);
     } else if (kind == kInt) {
+      // An integer or a parameter: tenths (exponent -1), digits and halves with a .5 are not.
       const uint32_t at = c.pos();
-      Cursor peek = c;
-      const uint8_t b = peek.byte();
-      if (b == spb::kNumTenths || b == spb::kNumDecimal || b == spb::kNumIeee) return c.fail(Error::bad_value, at);
       const Number n = number(c);
-      if (!n.is_param && n.exponent != 0) return c.fail(Error::bad_value, at);
+      if (!n.is_param && (n.exponent != 0 || n.form == spb::kNumDecimal)) return c.fail(Error::bad_value, at);
     } else if (kind == kPlist) {
       const uint32_t at = c.pos();
       const uint64_t v = c.varint();
@@ -563,7 +552,7 @@ struct Setplay {
     for (uint32_t i = 0; i < parameter_count && c.ok(); ++i) {
       const uint32_t p_at = c.pos();
       const uint64_t v = detail::head_varint(c);
-      if (c.ok() && (v == 0 || ((v - 1) >> 2) >= c.strings())) c.fail(Error::bad_value, p_at);
+      if (v == 0 || ((v - 1) >> 2) >= c.strings()) c.fail(Error::bad_value, p_at);
     }
     players_ = c;
     detail::skip(c, detail::kPlist);
@@ -637,7 +626,7 @@ class Playbook {
         string_count_ = section.count();
         shared_.status.strings = string_count_;
         have_strings_ = true;
-        for (uint32_t i = 0; i < string_count_ && section.ok(); ++i) section.skip(section.varint());
+        for (uint32_t i = 0; i < string_count_ && section.ok(); ++i) section.block();
         section.expect_end();
       } else if (id == spb::kSectionSetplays) {
         if (!have_strings_) payload.fail(Error::bad_value, id_at);
@@ -692,10 +681,11 @@ class Playbook {
     if (!ok() || index >= string_count_) return false;
     Cursor c = strings_;
     c.count();
-    for (uint32_t i = 0; i < index; ++i) c.skip(c.varint());
-    size = static_cast<uint32_t>(c.varint());
-    text = reinterpret_cast<const char*>(shared_.data + c.pos());
-    return c.ok() && size <= c.end() - c.pos();
+    for (uint32_t i = 0; i < index; ++i) c.block();
+    const Cursor s = c.block();
+    size = s.end() - s.pos();
+    text = reinterpret_cast<const char*>(shared_.data + s.pos());
+    return c.ok();
   }
 
  private:
