@@ -1,6 +1,8 @@
-// setplay-gen --seed N --size BYTES [--xml] -o FILE
+// setplay-gen --seed N --size BYTES [--xml] [--warnings] -o FILE
 // Writes a generated playbook (the s-expression variant, or with --xml the
 // XML one) so that other tools can read exactly what the benchmarks read.
+// It lints clean; --warnings makes the round-trip tests' kind, which `lint`
+// warns of (unreachable steps, unused declarations...).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -12,7 +14,7 @@
 namespace {
 
 int usage() {
-  std::fputs("usage: setplay-gen --seed N --size BYTES[K|M] [--xml] -o FILE\n", stderr);
+  std::fputs("usage: setplay-gen --seed N --size BYTES[K|M] [--xml] [--warnings] -o FILE\n", stderr);
   return 2;
 }
 
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::uint64_t size = 0;
   bool xml = false;
+  bool warnings = false;
   std::string output;
   for (int i = 1; i < argc; ++i) {
     std::string_view arg = argv[i];
@@ -49,6 +52,8 @@ int main(int argc, char** argv) {
       if (!parse_size(argv[++i], size)) return usage();
     } else if (arg == "--xml") {
       xml = true;
+    } else if (arg == "--warnings") {
+      warnings = true;
     } else if (arg == "-o" && has_value) {
       output = argv[++i];
     } else {
@@ -57,7 +62,7 @@ int main(int argc, char** argv) {
   }
   if (output.empty() || size == 0) return usage();
 
-  auto playbook = setplay::bench::generate_playbook(seed, static_cast<std::size_t>(size));
+  auto playbook = setplay::bench::generate_playbook(seed, static_cast<std::size_t>(size), warnings);
   const std::string& text = xml ? playbook.xml : playbook.sexpr;
   std::FILE* out = output == "-" ? stdout : std::fopen(output.c_str(), "wb");
   if (out == nullptr) {

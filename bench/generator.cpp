@@ -12,19 +12,20 @@ namespace {
 
 // Plays of the size the examples have (two to six steps, shallow nesting),
 // with comments, without the round-trip tests' awkward text.
-testing::GeneratorOptions bench_options() {
+testing::GeneratorOptions bench_options(bool warnings) {
   testing::GeneratorOptions options;
   options.max_steps = 6;
   options.max_depth = 2;
   options.comments = true;
   options.awkward_text = false;
+  options.lint_clean = !warnings;
   return options;
 }
 
 }  // namespace
 
-GeneratedPlaybook generate_playbook(std::uint64_t seed, std::size_t target_bytes) {
-  const testing::GeneratorOptions options = bench_options();
+GeneratedPlaybook generate_playbook(std::uint64_t seed, std::size_t target_bytes, bool warnings) {
+  const testing::GeneratorOptions options = bench_options(warnings);
   SexprStreamWriter sexpr;
   XmlStreamWriter xml;
   GeneratedPlaybook out;

@@ -20,6 +20,9 @@ struct GeneratedPlaybook {
 
 // Appends setplays until the s-expression text reaches `target_bytes` (it
 // overshoots by at most one setplay, a few KiB). At least one setplay is made.
-GeneratedPlaybook generate_playbook(std::uint64_t seed, std::size_t target_bytes);
+// The playbook lints clean unless `warnings` asks for the round-trip tests'
+// shapes (unreachable steps, directives for non-participants, unused
+// declarations...), which `lint` warns of: a few thousand warnings a MiB.
+GeneratedPlaybook generate_playbook(std::uint64_t seed, std::size_t target_bytes, bool warnings = false);
 
 }  // namespace setplay::bench

@@ -99,3 +99,32 @@ TEST_CASE("generated playbooks round-trip through both syntaxes (4/4)", "[roundt
   SeedRange s = quarter(3);
   CHECK(round_trip(s) == s.last + 1 - s.first);
 }
+
+// lint_clean (the benchmarks' playbooks): no diagnostic at all, warnings
+// included, and the same round trip through the canonical text.
+TEST_CASE("lint_clean playbooks read back and lint without a warning", "[roundtrip][generator]") {
+  GeneratorOptions small;
+  small.lint_clean = true;
+  GeneratorOptions bench = small;  // bench/generator.cpp's shape
+  bench.max_steps = 6;
+  bench.awkward_text = false;
+  for (const GeneratorOptions& options : {small, bench}) {
+    for (std::uint64_t seed = 1; seed <= 500; ++seed) {
+      const ir::Playbook generated = generate_playbook(seed, options);
+      const std::string text = write_sexpr(generated);
+      ReadResult from_text = read_text(text, "generated.setplay", InputFormat::sexpr);
+      if (!from_text.diagnostics.empty()) FAIL("seed " << seed << ": the reader reports\n" << from_text.diagnostics << text);
+      if (auto d = ir_difference(generated, from_text.playbook, {.list_spelling = false})) FAIL("seed " << seed << ": read(write(ir)) != ir at " << *d << "\n" << text);
+      DiagnosticEngine semantic;
+      check(from_text.playbook, semantic);
+      if (!semantic.diagnostics().empty()) {
+        SourceManager sources;
+        sources.add("generated.setplay", text);
+        std::string shown;
+        for (const auto& d : semantic.diagnostics()) shown += render(d, sources);
+        FAIL("seed " << seed << ": lint_clean, yet\n" << shown << text);
+      }
+    }
+  }
+  SUCCEED("1,000 playbooks without a diagnostic");
+}

@@ -175,10 +175,12 @@ class Generator {
 
   // A parameter of `type` if one is declared, by bare name or inline.
   std::optional<ir::ParamRef> param(ir::ParamType type) {
+    if (no_bindings_) return std::nullopt;
     const auto& names = params_[static_cast<std::size_t>(type)];
     if (names.empty() || !rng_.chance(25)) return std::nullopt;
     ir::ParamRef ref;
     ref.name = rng_.pick(names);
+    used_params_.insert(ref.name);
     if (rng_.chance(50)) ref.written_type = type;
     return ref;
   }
@@ -205,7 +207,11 @@ class Generator {
   ir::PlayerRef role(const std::string& n, bool declaring) { return ir::PlayerRef{ir::RoleRef{n, !declaring, {}}, {}}; }
 
   ir::PlayerRef player() {
-    if (!roles_.empty() && rng_.chance(70)) return role(rng_.pick(roles_), false);
+    if (!no_bindings_ && !roles_.empty() && rng_.chance(70)) {
+      const std::string& r = rng_.pick(roles_);
+      used_roles_.insert(r);
+      return role(r, false);
+    }
     if (!fixed_.empty() && rng_.chance(50)) return rng_.pick(fixed_);
     return fixed_player();
   }
@@ -214,6 +220,15 @@ class Generator {
     ir::PlayerList list;
     std::size_t n = 1 + rng_.below(2);
     for (std::size_t i = 0; i < n; ++i) list.items.push_back(player());
+    return list;
+  }
+
+  // Whom a directive addresses: anyone, or (lint_clean) the step's participants.
+  ir::PlayerList addressees() {
+    if (!options_.lint_clean) return players();
+    ir::PlayerList list;
+    std::size_t n = 1 + rng_.below(2);
+    for (std::size_t i = 0; i < n; ++i) list.items.push_back(rng_.pick(participants_));
     return list;
   }
 
@@ -362,11 +377,13 @@ class Generator {
     bool leaf = depth >= options_.max_depth;
     const std::size_t rows = kConditionForms.size();
     std::size_t kind = leaf ? kFirstLeafCondition + rng_.below(rows - kFirstLeafCondition) : rng_.below(rows);
-    if (kind < 2 && rng_.chance(50)) kind = kFirstLeafCondition;  // constants are rare in real plays
+    // Constants are rare in real plays; lint_clean has none (`(false)` never holds).
+    if (kind < 2 && (rng_.chance(50) || options_.lint_clean)) kind = kFirstLeafCondition;
     auto operands = [&] {
       std::vector<ir::Condition> cs;
       std::size_t n = 1 + rng_.below(2);
       for (std::size_t i = 0; i < n; ++i) cs.push_back(condition(depth + 1));
+      if (options_.lint_clean) one_play_mode(cs);
       return cs;
     };
     if (syntax::emplace_empty(c.value, kind)) return c;
@@ -402,13 +419,27 @@ class Generator {
     return c;
   }
 
+  // An `and` of two play modes never holds: lint_clean gives them all the first one's.
+  static void one_play_mode(std::vector<ir::Condition>& operands) {
+    const ir::CondPlayMode* first = nullptr;
+    for (auto& o : operands) {
+      auto* m = std::get_if<ir::CondPlayMode>(&o.value);
+      if (m == nullptr) continue;
+      if (first == nullptr) {
+        first = m;
+      } else {
+        m->mode = first->mode;
+      }
+    }
+  }
+
   // ------------------------------------------------------------ steps
 
   ir::Directive directive() {
     ir::Directive d;
     d.comments = comments(8);
     d.negated = rng_.chance(25);
-    d.players = players();
+    d.players = addressees();
     std::size_t n = 1 + rng_.below(2);
     for (std::size_t i = 0; i < n; ++i) d.actions.items.push_back(action(0));
     return d;
@@ -422,36 +453,59 @@ class Generator {
     return list;
   }
 
-  std::optional<ir::Condition> maybe_condition() {
-    if (rng_.chance(40)) return std::nullopt;
+  std::optional<ir::Condition> maybe_condition(bool required) {
+    if (rng_.chance(40) && !required) return std::nullopt;
     return condition(0);
   }
 
-  ir::Transition transition(const std::vector<std::int64_t>& ids) {
+  // A transition of any kind; `conditional` (lint_clean, all but a step's last
+  // one) gives it a condition, so that none hides the ones after it.
+  ir::Transition transition(const std::vector<std::int64_t>& ids, bool conditional) {
     ir::Transition t;
     t.comments = comments(10);
     switch (rng_.below(3)) {
       case 0: {
         ir::NextStep n;
         n.step = integer(rng_.pick(ids));
-        n.condition = maybe_condition();
+        n.condition = maybe_condition(conditional);
         n.directives = directives();
         t.value = std::move(n);
         break;
       }
       case 1: {
         ir::Finish f;
-        f.condition = maybe_condition();
+        f.condition = maybe_condition(conditional);
         f.directives = directives();
         t.value = std::move(f);
         break;
       }
       default: {
         ir::Abort a;
-        a.condition = maybe_condition();
+        a.condition = maybe_condition(conditional);
         a.directives = directives();
         t.value = std::move(a);
       }
+    }
+    return t;
+  }
+
+  // lint_clean's last transition of a step: on to the next step id, the last
+  // step finishes. Every step is then reachable from step 0 and reaches a `finish`.
+  ir::Transition onward(std::int64_t id, const std::vector<std::int64_t>& ids) {
+    ir::Transition t;
+    t.comments = comments(10);
+    auto next = std::upper_bound(ids.begin(), ids.end(), id);
+    if (next == ids.end()) {
+      ir::Finish f;
+      f.condition = maybe_condition(false);
+      f.directives = directives();
+      t.value = std::move(f);
+    } else {
+      ir::NextStep n;
+      n.step = integer(*next);
+      n.condition = maybe_condition(false);
+      n.directives = directives();
+      t.value = std::move(n);
     }
     return t;
   }
@@ -467,13 +521,19 @@ class Generator {
       ir::Participation p;
       p.comments = comments(8);
       p.player = player();
-      if (rng_.chance(60)) p.at = region(0);
+      if (rng_.chance(60) || options_.lint_clean) p.at = region(0);  // lint_clean: no idle role
       s.participants.push_back(std::move(p));
     }
+    // Step 0's condition is tested before roles and parameters are bound.
+    no_bindings_ = options_.lint_clean && id == 0;
     if (rng_.chance(70)) s.condition = condition(0);
+    no_bindings_ = false;
     s.lead_player = rng_.pick(s.participants).player;
+    participants_.clear();
+    for (const auto& p : s.participants) participants_.push_back(p.player);
     std::size_t transitions = rng_.below(3);
-    for (std::size_t i = 0; i < transitions; ++i) s.transitions.push_back(transition(ids));
+    for (std::size_t i = 0; i < transitions; ++i) s.transitions.push_back(transition(ids, options_.lint_clean));
+    if (options_.lint_clean) s.transitions.push_back(onward(id, ids));
     return s;
   }
 
@@ -481,6 +541,8 @@ class Generator {
 
   ir::Setplay setplay(std::size_t index) {
     used_names_.clear();
+    used_roles_.clear();
+    used_params_.clear();
     roles_.clear();
     fixed_.clear();
     for (auto& p : params_) p.clear();
@@ -488,7 +550,7 @@ class Generator {
     ir::Setplay sp;
     sp.comments = comments(30);
     sp.name = fmt::format("{}{}", name(""), index);  // unique in the playbook
-    if (rng_.chance(80)) sp.id = integer(static_cast<std::int64_t>(index) * 1000 + rng_.between(1, 999));
+    if (rng_.chance(80) || options_.lint_clean) sp.id = integer(static_cast<std::int64_t>(index) * 1000 + rng_.between(1, 999));
     // Ids near the top of the range; past the eleventh setplay they would leave it.
     if (rng_.chance(10) && index <= 10) sp.id = integer(static_cast<std::int64_t>(index) + 2147483647 - 10);
     if (rng_.chance(40)) sp.invertible = sp.id.has_value() && rng_.chance(50);
@@ -535,12 +597,32 @@ class Generator {
     if (rng_.chance(30)) std::reverse(order.begin() + 1, order.end());  // step 0 need not come first
     if (rng_.chance(20)) std::swap(order.front(), order.back());
     for (std::int64_t id : order) sp.steps.push_back(step(id, ids));
+    if (options_.lint_clean) use_declarations(sp);
     return sp;
+  }
+
+  // lint_clean: a role nothing refers to takes part in step 0 at a place; a
+  // parameter nothing refers to is not declared.
+  void use_declarations(ir::Setplay& sp) {
+    auto first = std::find_if(sp.steps.begin(), sp.steps.end(), [](const ir::Step& s) { return s.id.value == 0; });
+    for (const auto& declared : sp.players.items) {
+      const auto* r = std::get_if<ir::RoleRef>(&declared.value);
+      if (r == nullptr || used_roles_.count(r->name) != 0) continue;
+      ir::Participation p;
+      p.player = role(r->name, false);
+      p.at = region(0);
+      first->participants.push_back(std::move(p));
+    }
+    auto unused = [&](const ir::Parameter& p) { return used_params_.count(p.name) == 0; };
+    sp.parameters.erase(std::remove_if(sp.parameters.begin(), sp.parameters.end(), unused), sp.parameters.end());
   }
 
   Random rng_;
   GeneratorOptions options_;
   std::set<std::string> used_names_;
+  std::set<std::string> used_roles_, used_params_;  // referred to (lint_clean drops or uses the rest)
+  std::vector<ir::PlayerRef> participants_;         // of the step being made
+  bool no_bindings_ = false;                        // no role or parameter here (step 0's condition)
   std::vector<std::string> roles_;
   std::vector<ir::PlayerRef> fixed_;
   std::array<std::vector<std::string>, 4> params_;

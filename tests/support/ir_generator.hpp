@@ -30,6 +30,15 @@ struct GeneratorOptions {
   // `;` comments and `:comment` text with characters that need care in
   // either syntax: `--`, backslashes, `<`, `&`, CR, control bytes, non-ASCII.
   bool awkward_text = true;
+  // Playbooks that `lint` passes without a warning: every step reachable and
+  // on a path to `finish`, every transition but the last conditional, roles
+  // and parameters used, directives for participants, step 0's condition
+  // free of roles and parameters, no condition that can never hold. Off for
+  // the round-trip and fuzz tests, whose playbooks keep every shape the
+  // warnings are about (and are byte for byte what they were before this
+  // option); on for the benchmarks, so that `lint`'s time is reading and
+  // checking, not rendering warnings.
+  bool lint_clean = false;
 };
 
 ir::Playbook generate_playbook(std::uint64_t seed, const GeneratorOptions& options = {});
