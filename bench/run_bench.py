@@ -38,6 +38,8 @@ TARGET_LINT_VS_TINYXML2 = 2.0   # lint MiB/s at least this times tinyxml2's
 TARGET_RSS_PER_BYTE = 2.5       # peak RSS bytes per input byte, at most
 TARGET_SCALING = 11.0           # time(10x input) / time(input), at most
 TARGET_EXAMPLES_VS_XMLLINT = 1.5  # lint examples/ wall / xmllint wall, at most
+TARGET_STARTUP_VS_FLOOR = 1.5   # issue 18: lint of one 2 KB setplay / /bin/true, wall, at most
+STARTUP_EXAMPLE = "fig11-playOnCambadaLeft.setplay"  # 2,132 bytes, one setplay
 
 
 def log(message):
@@ -226,10 +228,14 @@ def make_inputs(tools, sizes, work):
         sexpr, xml = work / f"gen-{mib}.setplay", work / f"gen-{mib}.xml"
         log(f"generating {name} (seed {SEED})")
         checked([tools["gen"], "--seed", SEED, "--size", f"{mib}M", "-o", sexpr], "setplay-gen")
+        # The generator's warning-heavy kind (the round-trip tests' shapes), for
+        # one `lint` row: what rendering thousands of warnings costs.
+        warnings = work / f"gen-{mib}-warnings.setplay"
+        checked([tools["gen"], "--seed", SEED, "--size", f"{mib}M", "--warnings", "-o", warnings], "setplay-gen --warnings")
         # The XML form is setplaytool's XML syntax (docs/xml-format.md), which
         # `setplay-gen --xml` writes too (the library's XML writer).
         checked([tools["setplaytool"], "convert", "--to", "xml", "-o", xml, sexpr], "convert --to xml")
-        inputs[name] = {"sexpr": sexpr, "xml": xml}
+        inputs[name] = {"sexpr": sexpr, "xml": xml, "warnings": warnings}
     # The same seed gives the same bytes: checked on the smallest size.
     first = sizes[0]
     again = work / "gen-again.setplay"
@@ -290,6 +296,13 @@ def run_suite(tools, inputs, runs_for, work, have_pugixml, timeout):
     runner = Runner(tools["measure"], work, timeout)
     # The floor: what any process started this way reports.
     rows.append(("floor", runner.measure("/bin/true", "nothing", 1, ["/bin/true"], 5)))
+    # Start-up: lint of one small setplay, where the process's fixed costs are
+    # nearly all of it. More runs: the numbers are a millisecond or two.
+    one = SOURCE_DIR / "examples" / STARTUP_EXAMPLE
+    startup_runs = max(runs_for("examples"), 21)
+    rows.append(("floor", runner.measure("/bin/true (start-up runs)", "nothing", 1, ["/bin/true"], startup_runs)))
+    rows.append(("floor", runner.measure("setplaytool lint, one 2 KB setplay", "s-expr", one.stat().st_size,
+                                         [tool, "lint", one], startup_runs)))
     for name, p in inputs.items():
         n = runs_for(name)
         sx, xml, spb = p["sexpr"], p["xml"], p["spb"]
@@ -299,6 +312,9 @@ def run_suite(tools, inputs, runs_for, work, have_pugixml, timeout):
             rows.append((name, runner.measure(label, form, size, argv, n, stdout_name)))
 
         add("setplaytool lint", "s-expr", sx_bytes, [tool, "lint", sx])
+        if "warnings" in p:
+            add("setplaytool lint, warning-heavy playbook", "s-expr", p["warnings"].stat().st_size,
+                [tool, "lint", p["warnings"]])
         add("setplaytool lint", "XML", xml_bytes, [tool, "lint", xml])
         add("setplaytool fmt > file", "s-expr", sx_bytes, [tool, "fmt", sx], "fmt.out")
         add("setplaytool convert --to xml -o file", "s-expr", sx_bytes,
@@ -405,13 +421,22 @@ def report(args, info, inputs, notes, rows, gbench, have_pugixml, elapsed):
         p()
         p(f"The floor, `/bin/true` started the same way: {floor.wall * 1e3:.1f} ms, peak RSS "
           f"{floor.peak_rss / MIB:.1f} MiB.")
-    lint_notes = [f"{n}: `{m.stderr_tail}`" for n, m in rows
-                  if m.ok and m.label == "setplaytool lint" and m.form == "s-expr" and m.stderr_tail]
-    if lint_notes:
+    start = find(rows, "floor", "setplaytool lint, one 2 KB setplay")
+    start_floor = find(rows, "floor", "/bin/true (start-up runs)")
+    if start and start_floor:
         p()
-        p("The generated playbooks are free of errors but not of warnings (the generator predates the "
-          "SP11xx rules); `lint` renders them all to stderr (a file here), which is part of its time. "
-          "What `lint` said last: " + "; ".join(lint_notes) + ".")
+        p(f"Start-up: `setplaytool lint examples/{STARTUP_EXAMPLE}` ({start.input_bytes:,} bytes, one setplay) "
+          f"{start.wall * 1e3:.2f} ms, `/bin/true` {start_floor.wall * 1e3:.2f} ms (medians of {len(start.walls)} runs "
+          f"each).")
+    lint_notes = [f"{n}: `{m.stderr_tail}`" for n, m in rows
+                  if m.ok and m.label.startswith("setplaytool lint") and m.form == "s-expr" and m.stderr_tail
+                  and n != "floor"]
+    p()
+    p("The generated playbooks lint clean (`setplay-gen`'s default); the row *lint, warning-heavy playbook* "
+      "reads `setplay-gen --warnings` of the same seed and size, the round-trip tests' kind (unreachable "
+      "steps, directives for non-participants, unused declarations...), whose warnings `lint` renders to "
+      "stderr (a file here), which is part of its time."
+      + (" What `lint` said last: " + "; ".join(lint_notes) + "." if lint_notes else ""))
     for name in inputs:
         p()
         p(f"### {name}")
@@ -546,6 +571,13 @@ def report(args, info, inputs, notes, rows, gbench, have_pugixml, elapsed):
     p(f"| `lint examples/` ≤ {TARGET_EXAMPLES_VS_XMLLINT:g}× the time of `xmllint --noout` on the same files as XML "
       f"| {show(r)} ({show(ex and ex.wall * 1e3, '.1f', ' ms')} vs {show(xl and xl.wall * 1e3, '.1f', ' ms')}) "
       f"| {verdict(None if r is None else r <= TARGET_EXAMPLES_VS_XMLLINT)} |")
+    start = find(rows, "floor", "setplaytool lint, one 2 KB setplay")
+    start_floor = find(rows, "floor", "/bin/true (start-up runs)")
+    r = ratio(start and start.wall, start_floor and start_floor.wall)
+    p(f"| start-up: `lint` of one 2 KB setplay ≤ {TARGET_STARTUP_VS_FLOOR:g}× `/bin/true` started the same way "
+      f"| {show(r)} ({show(start and start.wall * 1e3, '.2f', ' ms')} vs "
+      f"{show(start_floor and start_floor.wall * 1e3, '.2f', ' ms')}) "
+      f"| {verdict(None if r is None else r <= TARGET_STARTUP_VS_FLOOR)} |")
 
 
 BEGIN, END = "<!-- run_bench:begin -->", "<!-- run_bench:end -->"
