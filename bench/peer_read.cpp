@@ -8,6 +8,9 @@
 //   peer=NAME input_bytes=N items=N parse_ms=T peak_rss_kib=K
 // parse_ms is measured inside the process (load + walk, no process start-up);
 // run_bench.py reports the wall time of the whole process instead.
+// `setplay-peer none` returns at once: the start-up of a process that loads
+// libstdc++ and tinyxml2 as shared libraries, as setplaytool does (and
+// pugixml, where it was found), for run_bench.py's start-up rows.
 // Exit status: 0 parsed, 1 the file does not parse, 2 usage or unreadable
 // file, 77 the peer was not built in (pugixml missing at configure time).
 #include <sys/resource.h>
@@ -74,8 +77,9 @@ Parsed parse_pugixml(const char* path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string_view(argv[1]) == "none") return 0;
   if (argc != 3) {
-    std::fputs("usage: setplay-peer tinyxml2|pugixml FILE\n", stderr);
+    std::fputs("usage: setplay-peer tinyxml2|pugixml FILE | none\n", stderr);
     return 2;
   }
   std::string_view peer = argv[1];

@@ -303,6 +303,8 @@ def run_suite(tools, inputs, runs_for, work, have_pugixml, timeout):
     rows.append(("floor", runner.measure("/bin/true (start-up runs)", "nothing", 1, ["/bin/true"], startup_runs)))
     rows.append(("floor", runner.measure("setplaytool lint, one 2 KB setplay", "s-expr", one.stat().st_size,
                                          [tool, "lint", one], startup_runs)))
+    # What loading libstdc++ and tinyxml2 as shared libraries costs by itself.
+    rows.append(("floor", runner.measure("setplay-peer none", "nothing", 1, [tools["peer"], "none"], startup_runs)))
     for name, p in inputs.items():
         n = runs_for(name)
         sx, xml, spb = p["sexpr"], p["xml"], p["spb"]
@@ -425,9 +427,12 @@ def report(args, info, inputs, notes, rows, gbench, have_pugixml, elapsed):
     start_floor = find(rows, "floor", "/bin/true (start-up runs)")
     if start and start_floor:
         p()
+        cxx = find(rows, "floor", "setplay-peer none")
+        cxx_note = (f", `setplay-peer none` (a process that only loads libstdc++ and the XML libraries as "
+                    f"shared libraries, as setplaytool loads libstdc++ and tinyxml2) {cxx.wall * 1e3:.2f} ms" if cxx else "")
         p(f"Start-up: `setplaytool lint examples/{STARTUP_EXAMPLE}` ({start.input_bytes:,} bytes, one setplay) "
-          f"{start.wall * 1e3:.2f} ms, `/bin/true` {start_floor.wall * 1e3:.2f} ms (medians of {len(start.walls)} runs "
-          f"each).")
+          f"{start.wall * 1e3:.2f} ms, `/bin/true` {start_floor.wall * 1e3:.2f} ms{cxx_note} (medians of "
+          f"{len(start.walls)} runs each).")
     lint_notes = [f"{n}: `{m.stderr_tail}`" for n, m in rows
                   if m.ok and m.label.startswith("setplaytool lint") and m.form == "s-expr" and m.stderr_tail
                   and n != "floor"]
