@@ -6,6 +6,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <iostream>
 #include <string>
@@ -143,85 +144,180 @@ void sync_directory(const std::string& dir, const std::string& path) {
 
 }  // namespace
 
-std::optional<std::string> write_file_atomically(const std::string& path, std::string_view content,
-                                                 const WriteOptions& options) {
-  std::error_code ec;
-  fs::path target = path;
-  if (fs::is_symlink(fs::symlink_status(target, ec))) {
-    fs::path resolved = fs::canonical(target, ec);
-    if (ec) {
-      std::error_code link_ec;
-      fs::path to = fs::read_symlink(target, link_ec);
-      if (ec.value() == ENOENT) {
-        return fmt::format("cannot write `{}`: it is a symbolic link to `{}`, which does not exist (a dangling link is "
-                           "not written through)",
-                           path, to.string());
-      }
-      return fmt::format("cannot write `{}`: it is a symbolic link to `{}`, which cannot be resolved: {}", path,
-                         to.string(), ec.message());
-    }
-    target = resolved;
-  }
-  const std::string dir = target.has_parent_path() ? target.parent_path().string() : std::string(".");
-
+struct AtomicFileWriter::State {
+  std::string path;  // as given, for messages
+  WriteOptions options;
+  fs::path target;
+  std::string dir;
   struct stat old {};
-  bool exists = ::stat(target.c_str(), &old) == 0;
-  // Only a regular file can be replaced by a rename; a directory, a device
-  // (`-o /dev/full`) or a FIFO is refused before anything is written.
-  if (exists && S_ISDIR(old.st_mode)) return fmt::format("cannot write `{}`: {}", path, std::strerror(EISDIR));
-  if (exists && !S_ISREG(old.st_mode)) {
-    return fmt::format("cannot write `{}`: not a regular file (`-o -` writes to standard output)", path);
-  }
-  if (exists && old.st_nlink > 1 && !options.break_links) {
-    return fmt::format("cannot write `{}`: it has {} hard links, and replacing it would leave the other names with "
-                       "the old content; `--break-links` (fmt, convert, encode) replaces it anyway",
-                       path, old.st_nlink);
-  }
-
-  // O_EXCL under a fresh name, rather than mkstemp: the name's length is ours
-  // to bound, and every file operation is one plain call (the fault-injection
-  // test fails each of them in turn, see tests/faults/).
-  // SIGINT, SIGTERM and SIGHUP wait while the file is created and
-  // registered for removal, so that none falls between the two.
+  bool exists = false;
   int fd = -1;
   std::string temp;
   std::optional<TempFileGuard> guard;
-  {
+  bool opened = false;
+  std::optional<std::string> error;
+  std::string buffer;
+  bool done = false;  // committed or abandoned
+  bool committed_or_abandoned() const { return done; }
+
+  // The checks on the target and the temporary file beside it; done at the
+  // first write, so that what is said (and when) is as for a whole write.
+  void open() {
+    opened = true;
+    std::error_code ec;
+    target = path;
+    if (fs::is_symlink(fs::symlink_status(target, ec))) {
+      fs::path resolved = fs::canonical(target, ec);
+      if (ec) {
+        std::error_code link_ec;
+        fs::path to = fs::read_symlink(target, link_ec);
+        if (ec.value() == ENOENT) {
+          error = fmt::format("cannot write `{}`: it is a symbolic link to `{}`, which does not exist (a dangling link "
+                              "is not written through)",
+                              path, to.string());
+          return;
+        }
+        error = fmt::format("cannot write `{}`: it is a symbolic link to `{}`, which cannot be resolved: {}", path,
+                            to.string(), ec.message());
+        return;
+      }
+      target = resolved;
+    }
+    dir = target.has_parent_path() ? target.parent_path().string() : std::string(".");
+
+    exists = ::stat(target.c_str(), &old) == 0;
+    // Only a regular file can be replaced by a rename; a directory, a device
+    // (`-o /dev/full`) or a FIFO is refused before anything is written.
+    if (exists && S_ISDIR(old.st_mode)) {
+      error = fmt::format("cannot write `{}`: {}", path, std::strerror(EISDIR));
+      return;
+    }
+    if (exists && !S_ISREG(old.st_mode)) {
+      error = fmt::format("cannot write `{}`: not a regular file (`-o -` writes to standard output)", path);
+      return;
+    }
+    if (exists && old.st_nlink > 1 && !options.break_links) {
+      error = fmt::format("cannot write `{}`: it has {} hard links, and replacing it would leave the other names with "
+                          "the old content; `--break-links` (fmt, convert, encode) replaces it anyway",
+                          path, old.st_nlink);
+      return;
+    }
+
+    // O_EXCL under a fresh name, rather than mkstemp: the name's length is ours
+    // to bound, and every file operation is one plain call (the fault-injection
+    // test fails each of them in turn, see tests/faults/).
+    // SIGINT, SIGTERM and SIGHUP wait while the file is created and
+    // registered for removal, so that none falls between the two.
     sigset_t stop, before;
     sigemptyset(&stop);
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stop, sig);
     pthread_sigmask(SIG_BLOCK, &stop, &before);
-    int error = 0;
+    int failed = 0;
     for (unsigned attempt = 0; fd < 0 && attempt < 100; ++attempt) {
       temp = temp_name(dir, target.filename().string(), attempt);
       // A new file gets 0666 less the umask (and the directory's default
       // ACL); a replacement starts private and gets the old file's mode below.
       fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, exists ? 0600 : 0666);
-      error = fd < 0 ? errno : 0;
-      if (fd < 0 && error != EEXIST) break;
+      failed = fd < 0 ? errno : 0;
+      if (fd < 0 && failed != EEXIST) break;
     }
     if (fd >= 0) guard.emplace(temp);
     pthread_sigmask(SIG_SETMASK, &before, nullptr);
-    if (fd < 0) return failure(path, "open of a temporary file", error);
+    if (fd < 0) error = failure(path, "open of a temporary file", failed);
   }
 
-  auto fail = [&](std::string_view operation, int error) {
-    if (fd >= 0) ::close(fd);
-    ::unlink(temp.c_str());
-    return failure(path, operation, error);
-  };
-  if (!write_all(fd, content)) return fail("write", errno);
-  if (exists) {
-    copy_owner_and_mode(fd, path, old);
-    copy_xattrs(fd, target.string(), path);
+  // Closes and removes the temporary file; the target is untouched.
+  void fail(std::string_view operation, int code) {
+    abandon();
+    error = failure(path, operation, code);
   }
-  if (::fsync(fd) != 0) return fail("fsync", errno);
-  int closed = ::close(fd);
-  fd = -1;
-  if (closed != 0) return fail("close", errno);
-  if (::rename(temp.c_str(), target.c_str()) != 0) return fail("rename over it", errno);
-  sync_directory(dir, path);
+
+  void abandon() {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
+    if (!temp.empty()) ::unlink(temp.c_str());
+    temp.clear();
+    guard.reset();
+    buffer.clear();
+    buffer.shrink_to_fit();
+  }
+
+  void put(std::string_view piece) {
+    if (!opened) open();
+    if (error) return;
+    if (!write_all(fd, piece)) fail("write", errno);
+  }
+
+  void flush() {
+    if (buffer.empty()) return;
+    put(buffer);
+    buffer.clear();
+  }
+};
+
+AtomicFileWriter::AtomicFileWriter(std::string path, WriteOptions options) : state_(std::make_unique<State>()) {
+  state_->path = std::move(path);
+  state_->options = options;
+}
+
+AtomicFileWriter::~AtomicFileWriter() { abandon(); }
+
+void AtomicFileWriter::write(std::string_view piece) {
+  State& s = *state_;
+  if (s.error || s.committed_or_abandoned()) return;
+  // Pieces are gathered into writes of about kChunk bytes: a setplay at a
+  // time would be a system call for every few kilobytes.
+  if (s.buffer.empty() && piece.size() >= kChunk) {
+    s.put(piece);
+    return;
+  }
+  s.buffer += piece;
+  if (s.buffer.size() >= kChunk) s.flush();
+}
+
+std::optional<std::string> AtomicFileWriter::commit() {
+  State& s = *state_;
+  if (s.committed_or_abandoned()) return s.error;
+  s.done = true;
+  if (!s.opened) s.open();
+  s.flush();
+  if (s.error) return s.error;
+  if (s.exists) {
+    copy_owner_and_mode(s.fd, s.path, s.old);
+    copy_xattrs(s.fd, s.target.string(), s.path);
+  }
+  if (::fsync(s.fd) != 0) {
+    s.fail("fsync", errno);
+    return s.error;
+  }
+  int closed = ::close(s.fd);
+  s.fd = -1;
+  if (closed != 0) {
+    s.fail("close", errno);
+    return s.error;
+  }
+  if (::rename(s.temp.c_str(), s.target.c_str()) != 0) {
+    s.fail("rename over it", errno);
+    return s.error;
+  }
+  s.temp.clear();  // it is the target now
+  s.guard.reset();
+  sync_directory(s.dir, s.path);
   return std::nullopt;
+}
+
+void AtomicFileWriter::abandon() {
+  State& s = *state_;
+  if (s.committed_or_abandoned()) return;
+  s.done = true;
+  s.abandon();
+}
+
+std::optional<std::string> write_file_atomically(const std::string& path, std::string_view content,
+                                                 const WriteOptions& options) {
+  AtomicFileWriter out(path, options);
+  out.write(content);
+  return out.commit();
 }
 
 }  // namespace setplay::cli

@@ -4,6 +4,8 @@
 // them), rename it over the original. docs/hardening.md lists what is kept.
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -30,5 +32,30 @@ inline constexpr const char* kBreakLinksHelp =
 // link to nothing is refused.
 std::optional<std::string> write_file_atomically(const std::string& path, std::string_view content,
                                                  const WriteOptions& options = {});
+
+// The same, for content made piece by piece (a verb that writes each setplay
+// as it is read): the target's checks and the temporary file come with the
+// first write(), the old file is replaced only by commit(). An error is kept,
+// not thrown: later writes are dropped and commit() returns it, with the
+// message and the clean-up write_file_atomically gives. Abandoning (or
+// destroying without commit) removes the temporary file and leaves the target
+// as it was.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::string path, WriteOptions options = {});
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view piece);
+  std::optional<std::string> commit();
+  void abandon();
+
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;  // bytes gathered per write(2)
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace setplay::cli
