@@ -13,6 +13,8 @@
 // dot lays out one by one and packs (`pack`).
 #include "setplay/backends/dot_writer.hpp"
 
+#include <memory>
+#include <optional>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -120,19 +122,25 @@ std::string step_label(const ir::Step& step, const DotStepFacts& facts) {
 
 class Writer {
  public:
-  Writer(const DotOptions& options) : options_(options) {}
+  explicit Writer(std::string graph_name) : graph_name_(std::move(graph_name)) {}
 
-  std::string run(const ir::Playbook& playbook) {
-    single_ = playbook.setplays.size() == 1;
-    out_ += fmt::format("digraph \"{}\" {{\n", quote_escape(options_.graph_name));
+  // `single`: the graph is one setplay, drawn without a cluster.
+  void header(bool single) {
+    single_ = single;
+    out_ += fmt::format("digraph \"{}\" {{\n", quote_escape(graph_name_));
     // forcelabels: the `start` xlabel is drawn even where it overlaps.
     out_ += fmt::format("  graph [rankdir=TB, fontname=\"Helvetica\", nodesep=0.4, ranksep=0.5, forcelabels=true{}];\n",
                         single_ ? ", labelloc=t" : ", pack=true, packmode=\"clust\"");
     out_ += "  node [shape=box, style=\"rounded,filled\", fillcolor=\"#f7f7ff\", fontname=\"Helvetica\", fontsize=10];\n";
     out_ += "  edge [fontname=\"Helvetica\", fontsize=9, labelfontsize=9];\n";
-    for (std::size_t i = 0; i < playbook.setplays.size(); ++i) setplay(playbook.setplays[i], i);
-    out_ += "}\n";
-    return std::move(out_);
+  }
+
+  void footer() { out_ += "}\n"; }
+
+  std::string take() {
+    std::string text;
+    text.swap(out_);
+    return text;
   }
 
  private:
@@ -148,14 +156,14 @@ class Writer {
     return out;
   }
 
-  DotStepFacts facts_of(std::size_t setplay, std::size_t step, const ir::Setplay& sp) const {
-    if (setplay < options_.facts.size() && options_.facts[setplay].size() == sp.steps.size()) {
-      return options_.facts[setplay][step];
-    }
+  // A vector of the wrong size (or none) draws the setplay without the marks.
+  static DotStepFacts facts_of(const std::vector<DotStepFacts>& facts, std::size_t step, const ir::Setplay& sp) {
+    if (facts.size() == sp.steps.size()) return facts[step];
     return {};
   }
 
-  void setplay(const ir::Setplay& sp, std::size_t index) {
+ public:
+  void setplay(const ir::Setplay& sp, std::size_t index, const std::vector<DotStepFacts>& facts) {
     const Names n{index};
     std::string title = "<b>" + dot_html_escape(sp.name) + "</b>";
     if (sp.id) title += fmt::format("{}(id {})", kSpace, sp.id->value);
@@ -189,7 +197,7 @@ class Writer {
 
     for (std::size_t j = 0; j < sp.steps.size(); ++j) {
       const ir::Step& step = sp.steps[j];
-      const DotStepFacts f = facts_of(index, j, sp);
+      const DotStepFacts f = facts_of(facts, j, sp);
       std::string attrs;
       if (!f.reachable) {
         attrs = fmt::format(", color={0}, fontcolor={0}, fillcolor=\"#eeeeee\", style=\"rounded,filled,dashed\"", kGrey);
@@ -240,7 +248,8 @@ class Writer {
     if (!single_) out_ += "  }\n";
   }
 
-  const DotOptions& options_;
+ private:
+  std::string graph_name_;
   bool single_ = false;
   std::string out_;
 };
@@ -250,7 +259,57 @@ class Writer {
 std::string dot_html_escape(std::string_view text) { return markup_text(text, "<br align=\"left\"/>"); }
 
 std::string write_dot(const ir::Playbook& playbook, const DotOptions& options) {
-  return Writer(options).run(playbook);
+  Writer out(options.graph_name);
+  out.header(playbook.setplays.size() == 1);
+  static const std::vector<DotStepFacts> kNone;
+  for (std::size_t i = 0; i < playbook.setplays.size(); ++i) {
+    out.setplay(playbook.setplays[i], i, i < options.facts.size() ? options.facts[i] : kNone);
+  }
+  out.footer();
+  return out.take();
+}
+
+// The header depends on whether there is one setplay or several, so the
+// first is held until a second arrives or the graph ends.
+struct DotStreamWriter::Impl {
+  explicit Impl(std::string graph_name) : out(std::move(graph_name)) {}
+  Writer out;
+  std::size_t count = 0;
+  std::optional<ir::Setplay> first;
+  std::vector<DotStepFacts> first_facts;
+};
+
+DotStreamWriter::DotStreamWriter(std::string graph_name) : impl_(std::make_unique<Impl>(std::move(graph_name))) {}
+DotStreamWriter::~DotStreamWriter() = default;
+
+void DotStreamWriter::setplay(ir::Setplay&& sp, std::vector<DotStepFacts> facts) {
+  Impl& s = *impl_;
+  if (s.count == 0) {
+    s.first = std::move(sp);
+    s.first_facts = std::move(facts);
+  } else {
+    if (s.count == 1) {
+      s.out.header(false);
+      s.out.setplay(*s.first, 0, s.first_facts);
+      s.first.reset();
+      s.first_facts.clear();
+    }
+    s.out.setplay(sp, s.count, facts);
+  }
+  ++s.count;
+}
+
+std::string DotStreamWriter::take_text() { return impl_->out.take(); }
+
+std::string DotStreamWriter::finish() {
+  Impl& s = *impl_;
+  if (s.count <= 1) {
+    s.out.header(s.count == 1);
+    if (s.first) s.out.setplay(*s.first, 0, s.first_facts);
+    s.first.reset();
+  }
+  s.out.footer();
+  return s.out.take();
 }
 
 }  // namespace setplay

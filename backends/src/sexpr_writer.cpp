@@ -84,7 +84,11 @@ class Layout {
     for (const auto& c : cs) comment_line(c, 0);
   }
 
-  std::string take() { return std::move(out_); }
+  std::string take() {
+    std::string text;
+    text.swap(out_);
+    return text;
+  }
 
  private:
   void text(std::string_view s) {
@@ -266,6 +270,7 @@ SexprStreamWriter::SexprStreamWriter(const SexprWriteOptions& options)
     : impl_(std::make_unique<Impl>(options)) {}
 SexprStreamWriter::~SexprStreamWriter() = default;
 void SexprStreamWriter::setplay(const ir::Setplay& sp) { impl_->setplay(sp); }
+std::string SexprStreamWriter::take_text() { return impl_->take(); }
 std::string SexprStreamWriter::finish(const ir::Comments& trailing_comments) {
   impl_->trailing(trailing_comments);
   return impl_->take();

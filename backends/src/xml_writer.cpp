@@ -62,6 +62,12 @@ class XmlWriter {
     positional(writer::build_setplay(sp), kIndent);
   }
 
+  std::string take() {
+    std::string text;
+    text.swap(out_);
+    return text;
+  }
+
   std::string finish(const ir::Comments& trailing) {
     if (!root_open_ && trailing.empty()) {
       out_ = std::string(kDeclaration) + fmt::format("<{}/>\n", root());
@@ -188,6 +194,7 @@ struct XmlStreamWriter::Impl : XmlWriter {};
 XmlStreamWriter::XmlStreamWriter() : impl_(std::make_unique<Impl>()) {}
 XmlStreamWriter::~XmlStreamWriter() = default;
 void XmlStreamWriter::setplay(const ir::Setplay& sp) { impl_->setplay(sp); }
+std::string XmlStreamWriter::take_text() { return impl_->take(); }
 std::string XmlStreamWriter::finish(const ir::Comments& trailing_comments) { return impl_->finish(trailing_comments); }
 
 }  // namespace setplay

@@ -4,6 +4,7 @@
 // the IR and the options, so it is byte-for-byte deterministic.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,27 @@ struct DotOptions {
 };
 
 std::string write_dot(const ir::Playbook& playbook, const DotOptions& options = {});
+
+// write_dot one setplay at a time (a reader's handler, read_source_each): the
+// same text. The first setplay is kept until the second arrives, since one
+// setplay alone is drawn without a cluster.
+class DotStreamWriter {
+ public:
+  explicit DotStreamWriter(std::string graph_name = "setplays");
+  ~DotStreamWriter();
+  DotStreamWriter(const DotStreamWriter&) = delete;
+  DotStreamWriter& operator=(const DotStreamWriter&) = delete;
+
+  // `facts`: its steps' marks, as DotOptions::facts holds them.
+  void setplay(ir::Setplay&& setplay, std::vector<DotStepFacts> facts);
+  // The text made since the last call, handed over; finish() returns the rest.
+  std::string take_text();
+  std::string finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // `text` escaped for a Graphviz HTML-like label: & < > " and ' become
 // entities, a newline becomes a line break.

@@ -32,6 +32,9 @@ class SexprStreamWriter {
   SexprStreamWriter& operator=(const SexprStreamWriter&) = delete;
 
   void setplay(const ir::Setplay& setplay);
+  // The text made since the last call, handed over (a caller that writes as
+  // it goes); finish() then returns only the rest.
+  std::string take_text();
   // Adds the comments after the last setplay and returns the text.
   std::string finish(const ir::Comments& trailing_comments);
 

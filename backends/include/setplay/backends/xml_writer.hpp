@@ -42,6 +42,9 @@ class XmlStreamWriter {
   XmlStreamWriter& operator=(const XmlStreamWriter&) = delete;
 
   void setplay(const ir::Setplay& setplay);
+  // The text made since the last call, handed over (a caller that writes as
+  // it goes); finish() then returns only the rest.
+  std::string take_text();
   // Adds the comments after the last setplay and returns the document.
   std::string finish(const ir::Comments& trailing_comments);
 
