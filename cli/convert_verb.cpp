@@ -2,6 +2,8 @@
 // one playbook from all inputs, in the other syntax. Comments come along.
 // When any input has errors nothing is written; -o replaces OUT atomically.
 #include <iostream>
+#include <optional>
+#include <string_view>
 
 #include "atomic_write.hpp"
 #include "common.hpp"
@@ -97,6 +99,14 @@ int run_convert(int argc, char** argv) {
   convert_options.max_errors = common.max_errors;
   convert_options.writer.sexpr = *sexpr_options;
   convert_options.output_file = output;
+  // A file gets the text as it is made (nothing is in place until commit).
+  std::optional<AtomicFileWriter> file;
+  if (output != "-") {
+    file.emplace(output, write);
+    if (convert_options.to != driver::Target::binary) {
+      convert_options.sink = [&](std::string_view piece) { file->write(piece); };
+    }
+  }
   driver::ConvertResult converted = driver::convert(common.paths, convert_options, sources, consumer);
   if (converted.outcome == driver::Outcome::output_is_input) {
     return output_is_input("convert", output, converted.output_is_input);
@@ -108,7 +118,8 @@ int run_convert(int argc, char** argv) {
     std::cout.flush();
     return kOk;
   }
-  if (auto error = write_file_atomically(output, text, write)) {
+  file->write(text);  // the binary form; the text targets have had theirs
+  if (auto error = file->commit()) {
     std::cerr << "setplaytool convert: error: " << *error << '\n';
     return kUsageOrIo;
   }

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "setplay/backends/dot_writer.hpp"
@@ -57,6 +59,13 @@ FormatResult format(const std::vector<std::string>& paths, const FormatOptions& 
 
 enum class Target { sexpr, xml, binary, dot };
 
+// Where convert hands its output over, piece by piece in order, as it is
+// made. The text targets (sexpr, xml, dot) are written a setplay at a time
+// while the inputs are read, so that the playbook is never held whole. The
+// pieces are good only when the outcome is ok: on any other outcome the
+// caller throws away what it was given (nothing of it may reach the user).
+using OutputSink = std::function<void(std::string_view)>;
+
 struct ConvertOptions {
   Target to = Target::sexpr;
   std::optional<InputFormat> from;  // the inputs' syntax; none: from their content
@@ -64,11 +73,12 @@ struct ConvertOptions {
   std::size_t max_errors = 20;
   WriterOptions writer;
   std::string output_file;  // where the caller will write the result, if a file: must not be an input
+  OutputSink sink;          // none: the output is returned in ConvertResult::output
 };
 
 struct ConvertResult {
   Outcome outcome = Outcome::ok;
-  std::string output;  // the text or the bytes, with Outcome::ok
+  std::string output;  // the text or the bytes, with Outcome::ok (and no sink for a text target)
   ReportSummary summary;
   std::string output_is_input;  // with Outcome::output_is_input: the input that is `output_file`
 };
