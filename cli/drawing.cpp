@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "atomic_write.hpp"
 #include "graphviz.hpp"
@@ -79,6 +80,70 @@ int load_for_drawing(std::string_view verb, const CommonOptions& common, const s
     return kInputErrors;
   }
   input.title = page_title(inputs, input.playbook);
+  return -1;
+}
+
+int draw_each(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
+              const std::string& output, const std::function<void(std::string_view)>& sink) {
+  if (int code = check_common_usage(verb, common); code >= 0) return code;
+  DiagnosticPrinter printer(common);
+  SourceManager sources;
+  DiagnosticEngine diagnostics(common.max_errors);
+  // As load_for_drawing: every reader's diagnostics first, then each file's
+  // semantic findings while there is no error. The findings wait here; the
+  // drawing stops at the first error, since nothing of it will be written.
+  std::vector<std::vector<Diagnostic>> findings;
+  bool finding_error = false;
+  std::vector<std::string> names;
+  std::size_t drawn = 0;
+  DotStreamWriter dot;
+  std::optional<std::string> writes_input;
+  const bool loaded = driver::each_loaded_file(common.paths, sources, diagnostics, [&](const std::string&, FileId file) {
+    std::vector<Diagnostic>& found = findings.emplace_back();
+    ReadOptions read;
+    read.format = detect_format(sources.file(file).text());
+    read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
+      names.push_back(sp.name);
+      if (diagnostics.has_errors()) return;
+      const std::size_t before = found.size();
+      check_setplay(sp, file, found);
+      for (std::size_t i = before; i < found.size(); ++i) finding_error |= found[i].severity == Severity::error;
+      if (finding_error || (!setplay_name.empty() && sp.name != setplay_name)) return;
+      std::vector<DotStepFacts> facts;
+      if (auto flags = step_flags(sp)) {
+        for (const StepFlags& f : *flags) facts.push_back({f.reachable, f.can_finish});
+      }
+      dot.setplay(std::move(sp), std::move(facts));
+      ++drawn;
+      if (std::string text = dot.take_text(); !text.empty()) sink(text);
+    }, read);
+  }, output, &writes_input);
+  if (writes_input) return output_is_input(verb, output, *writes_input);
+  if (!diagnostics.has_errors()) {
+    for (std::vector<Diagnostic>& found : findings) {
+      if (diagnostics.has_errors()) break;
+      for (Diagnostic& d : found) diagnostics.report(std::move(d));
+    }
+  }
+  printer.flush(diagnostics, sources);
+  if (!loaded || diagnostics.has_errors()) {
+    printer.summary(diagnostics);
+    return !loaded ? kUsageOrIo : kInputErrors;
+  }
+  if (!setplay_name.empty() && drawn == 0) {
+    std::cerr << "setplaytool " << verb << ": error: no setplay named `" << setplay_name << "`";
+    if (!names.empty()) {
+      std::cerr << "; there are:";
+      for (const std::string& n : names) std::cerr << " `" << n << "`";
+    }
+    std::cerr << '\n';
+    return kInputErrors;
+  }
+  if (drawn == 0) {
+    std::cerr << "setplaytool " << verb << ": error: the input holds no setplay to draw\n";
+    return kInputErrors;
+  }
+  sink(dot.finish());
   return -1;
 }
 

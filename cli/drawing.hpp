@@ -3,6 +3,7 @@
 // `--setplay` names, and write the result to a file (atomically) or stdout.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,14 @@ int check_dot_timeout(std::string_view verb, double seconds);
 // file the verb will write, refused when it is an input (output_is_input).
 int load_for_drawing(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
                      DrawingInput& input, const std::string& output = {});
+
+// load_for_drawing and write_dot in one pass (graph without --render): each
+// setplay is checked and drawn as it is read, with the same diagnostics and
+// the same text, handed to `sink` piece by piece. Returns an exit code to
+// stop with (then what `sink` was given is to be thrown away), or -1 when
+// the drawing is whole.
+int draw_each(std::string_view verb, const CommonOptions& common, const std::string& setplay_name,
+              const std::string& output, const std::function<void(std::string_view)>& sink);
 
 // The graph facts of every setplay, for write_dot (driver/convert.hpp).
 using driver::dot_options_for;

@@ -2,6 +2,7 @@
 // or rendered by `dot` (--render svg|png).
 #include <iostream>
 
+#include "atomic_write.hpp"
 #include "drawing.hpp"
 #include "graphviz.hpp"
 #include "verbs.hpp"
@@ -43,6 +44,28 @@ int run_graph(int argc, char** argv) {
                 << "; without --render the DOT text is written\n";
       return kUsageOrIo;
     }
+  }
+  if (!dot) {
+    // The DOT text is written as the setplays are read; a file is replaced
+    // only once all of it is there.
+    if (output.empty() || output == "-") {
+      std::string text;
+      if (int code = draw_each("graph", common, setplay_name, output, [&](std::string_view piece) { text += piece; });
+          code >= 0) {
+        return code;
+      }
+      return write_output("graph", output, text);
+    }
+    AtomicFileWriter file(output);
+    if (int code = draw_each("graph", common, setplay_name, output, [&](std::string_view piece) { file.write(piece); });
+        code >= 0) {
+      return code;
+    }
+    if (auto error = file.commit()) {
+      std::cerr << "setplaytool graph: error: " << *error << '\n';
+      return kUsageOrIo;
+    }
+    return kOk;
   }
   DrawingInput input;
   if (int code = load_for_drawing("graph", common, setplay_name, input, output); code >= 0) return code;
