@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <type_traits>
 #include <unordered_map>
 
@@ -80,12 +81,26 @@ class Encoder {
  public:
   Encoder(DiagnosticEngine& diagnostics, bool strip) : diagnostics_(diagnostics), strip_(strip) {}
 
-  // First pass: only string uses are recorded.
-  void count(const ir::Playbook& pb) {
+  // First pass: only string uses are recorded, setplay by setplay and then
+  // the comments after the last one.
+  void count_setplay(const ir::Setplay& sp) {
     counting_ = true;
     Bytes scratch;
-    playbook(scratch, pb);
+    setplay(scratch, sp);
     counting_ = false;
+    ++counted_;
+  }
+
+  void count_trailing(const ir::Comments& trailing) {
+    if (strip_) return;
+    counting_ = true;
+    Bytes scratch;
+    comments(scratch, trailing);
+    counting_ = false;
+  }
+
+  // The table: most used first, ties in order of first use.
+  void rank() {
     std::vector<std::size_t> order(strings_.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return uses_[a] > uses_[b]; });
@@ -96,7 +111,16 @@ class Encoder {
     }
   }
 
-  std::optional<Bytes> file(const ir::Playbook& pb) {
+  // Second pass: the setplays counted, in the same order.
+  void write_setplay(const ir::Setplay& sp) {
+    Bytes body;
+    setplay(body, sp);
+    put_varint(setplays_, body.size());
+    setplays_ += body;
+  }
+
+  std::optional<Bytes> file(const ir::Comments& trailing_comments) {
+    if (failed_) return std::nullopt;
     Bytes strings;
     put_varint(strings, sorted_.size());
     for (const auto& s : sorted_) {
@@ -104,15 +128,17 @@ class Encoder {
       strings += s;
     }
     Bytes setplays;
-    playbook(setplays, pb);
-    if (failed_) return std::nullopt;
+    put_varint(setplays, counted_);
+    setplays += setplays_;
+    setplays_.clear();
+    setplays_.shrink_to_fit();
 
     Bytes payload;
     section(payload, spb::kSectionStrings, strings);
     section(payload, spb::kSectionSetplays, setplays);
-    if (!strip_ && !pb.trailing_comments.empty()) {
+    if (!strip_ && !trailing_comments.empty()) {
       Bytes trailing;
-      comments(trailing, pb.trailing_comments);
+      comments(trailing, trailing_comments);
       section(payload, spb::kSectionTrailingComments, trailing);
     }
     Bytes out(reinterpret_cast<const char*>(spb::kMagic), 4);
@@ -527,25 +553,13 @@ class Encoder {
     }
   }
 
-  void playbook(Bytes& out, const ir::Playbook& pb) {
-    put_varint(out, pb.setplays.size());
-    for (const auto& sp : pb.setplays) {
-      Bytes body;
-      setplay(body, sp);
-      put_varint(out, body.size());
-      out += body;
-    }
-    if (counting_ && !strip_) {
-      Bytes scratch;
-      comments(scratch, pb.trailing_comments);
-    }
-  }
-
   DiagnosticEngine& diagnostics_;
   bool strip_;
   bool counting_ = false;
   bool failed_ = false;
   unsigned depth_ = 0;
+  std::size_t counted_ = 0;  // setplays
+  Bytes setplays_;           // the written setplays, each after its size
   std::vector<std::string> strings_;  // in order of first use
   std::vector<std::size_t> uses_;
   std::unordered_map<std::string, std::size_t> first_;
@@ -557,9 +571,32 @@ class Encoder {
 
 std::optional<std::string> write_binary(const ir::Playbook& playbook, DiagnosticEngine& diagnostics,
                                         const BinaryWriteOptions& options) {
-  Encoder encoder(diagnostics, options.strip);
-  encoder.count(playbook);
-  return encoder.file(playbook);
+  BinaryStreamWriter out(diagnostics, options);
+  for (const ir::Setplay& sp : playbook.setplays) out.count(sp);
+  out.count_trailing(playbook.trailing_comments);
+  for (const ir::Setplay& sp : playbook.setplays) out.write(sp);
+  return out.finish(playbook.trailing_comments);
+}
+
+struct BinaryStreamWriter::Impl : Encoder {
+  using Encoder::Encoder;
+  bool ranked = false;
+};
+
+BinaryStreamWriter::BinaryStreamWriter(DiagnosticEngine& diagnostics, const BinaryWriteOptions& options)
+    : impl_(std::make_unique<Impl>(diagnostics, options.strip)) {}
+BinaryStreamWriter::~BinaryStreamWriter() = default;
+void BinaryStreamWriter::count(const ir::Setplay& sp) { impl_->count_setplay(sp); }
+void BinaryStreamWriter::count_trailing(const ir::Comments& trailing) { impl_->count_trailing(trailing); }
+void BinaryStreamWriter::write(const ir::Setplay& sp) {
+  if (!impl_->ranked) impl_->rank();
+  impl_->ranked = true;
+  impl_->write_setplay(sp);
+}
+std::optional<std::string> BinaryStreamWriter::finish(const ir::Comments& trailing) {
+  if (!impl_->ranked) impl_->rank();
+  impl_->ranked = true;
+  return impl_->file(trailing);
 }
 
 }  // namespace setplay

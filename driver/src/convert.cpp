@@ -67,6 +67,60 @@ Outcome finish(Outcome outcome, DiagnosticEngine& diagnostics, std::size_t files
   return outcome;
 }
 
+// What convert_text and convert_binary do to the setplays of every input, as
+// merge() does to a playbook: the comments after one file's last setplay
+// stand before the next file's first, and a stripped binary's invented
+// names (`setplay0`) are numbered again avoiding every real name. From the
+// first invented name on the setplays are held, since the real names still
+// to come decide theirs.
+class Merging {
+ public:
+  // Called at the start of each file.
+  void file() {
+    ++files_;
+    first_ = true;
+  }
+  // Each setplay as it is read, before anything looks at it.
+  void arrived(ir::Setplay& sp) {
+    if (first_ && !carried_.empty()) sp.comments.insert(sp.comments.begin(), carried_.begin(), carried_.end());
+    if (first_) carried_.clear();
+    first_ = false;
+  }
+  // True when `sp` is to be held: then it is taken (moved from).
+  bool hold(ir::Setplay& sp) {
+    if (!sp.name_invented) real_names_.push_back(sp.name);
+    if (!sp.name_invented && held_.empty()) return false;
+    held_.push_back(std::move(sp));
+    return true;
+  }
+  void file_ended(const ir::Comments& trailing) { carried_.insert(carried_.end(), trailing.begin(), trailing.end()); }
+  // The held setplays with their final names, once every input is read.
+  std::vector<ir::Setplay>& held() {
+    if (files_ > 1 && !numbered_) {
+      const std::set<std::string> taken(real_names_.begin(), real_names_.end());
+      std::size_t next = 0;
+      for (ir::Setplay& sp : held_) {
+        if (!sp.name_invented) continue;
+        do {
+          sp.name = fmt::format("setplay{}", next++);
+        } while (taken.count(sp.name) != 0);
+      }
+      numbered_ = true;
+    }
+    return held_;
+  }
+  const ir::Comments& trailing() const { return carried_; }
+  std::size_t files() const { return files_; }
+
+ private:
+  std::size_t files_ = 0;
+  bool first_ = true;
+  bool numbered_ = false;
+  ir::Comments carried_;
+  std::vector<std::string> real_names_;
+  std::vector<ir::Setplay> held_;
+};
+
 // One of the text writers, fed a setplay at a time.
 class TextWriter {
  public:
@@ -124,38 +178,23 @@ ConvertResult convert_text(const std::vector<std::string>& paths, const ConvertO
     writer.setplay(std::move(sp));
     if (std::string text = writer.take_text(); !text.empty()) sink(text);
   };
-  // merge(): the comments after one file's last setplay stand before the next
-  // file's first, and a stripped binary's invented names (`setplay0`) are
-  // numbered again avoiding every real name. From the first invented name on,
-  // the setplays are held, since the real names still to come decide theirs.
-  ir::Comments carried;
-  std::vector<std::string> real_names;
-  std::vector<ir::Setplay> held;
-  std::size_t files = 0;
+  Merging merging;
   std::optional<std::string> output_is_input;
   const bool loaded = each_loaded_file(paths, sources, diagnostics, [&](const std::string&, FileId file) {
-    ++files;
+    merging.file();
     ReadOptions read_options;
     read_options.format = options.from.value_or(detect_format(sources.file(file).text()));
     read_options.libsetplay_spelling = options.writer.sexpr.libsetplay;
-    bool first = true;
     const ir::Comments trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
-      if (first && !carried.empty()) sp.comments.insert(sp.comments.begin(), carried.begin(), carried.end());
-      if (first) carried.clear();
-      first = false;
-      // XML's limits are checked per input, where the positions still fit.
+      // XML's limits are checked per input, where the positions still fit;
+      // both checks see each input's setplays as read, before merging.
       if (options.to == Target::xml) check_xml(sp, file, xml_findings);
       if (libsetplay_check) libsetplay.setplay(sp, file);
+      merging.arrived(sp);
       if (diagnostics.has_errors() || xml_findings.has_errors()) writing = false;
-      if (!writing) return;
-      if (!sp.name_invented) real_names.push_back(sp.name);
-      if (sp.name_invented || !held.empty()) {
-        held.push_back(std::move(sp));
-      } else {
-        emit(std::move(sp));
-      }
+      if (writing && !merging.hold(sp)) emit(std::move(sp));
     }, read_options);
-    carried.insert(carried.end(), trailing.begin(), trailing.end());
+    merging.file_ended(trailing);
   }, options.output_file, &output_is_input);
   if (output_is_input) {
     result.outcome = Outcome::output_is_input;
@@ -167,24 +206,82 @@ ConvertResult convert_text(const std::vector<std::string>& paths, const ConvertO
     if (libsetplay_check) libsetplay.finish(diagnostics);  // one playbook is written: its ids are one set
   }
   if (!loaded || diagnostics.has_errors()) {
+    result.outcome = finish(!loaded ? Outcome::io_failed : Outcome::input_errors, diagnostics, merging.files(), sources,
+                            consumer, result.summary);
+    return result;
+  }
+  for (ir::Setplay& sp : merging.held()) emit(std::move(sp));
+  sink(writer.finish(merging.trailing()));
+  result.output = std::move(collected);
+  finish(result.outcome, diagnostics, merging.files(), sources, consumer, result.summary);
+  return result;
+}
+
+// convert to binary in two passes over the text, since the string table
+// comes first: the first reads every input (its diagnostics are the run's)
+// and counts each setplay's strings, the second reads them again (what the
+// reader says is heard once) and encodes each setplay. The same bytes and
+// diagnostics as encoding the merged playbook; only the bytes are held.
+ConvertResult convert_binary(const std::vector<std::string>& paths, const ConvertOptions& options,
+                             SourceManager& sources, DiagnosticConsumer& consumer) {
+  ConvertResult result;
+  DiagnosticEngine diagnostics(options.max_errors);
+  BinaryStreamWriter writer(diagnostics, BinaryWriteOptions{options.strip});
+  Merging merging;
+  std::vector<std::pair<FileId, InputFormat>> read;
+  std::size_t streamed = 0;  // the setplays before the first held one
+  std::optional<std::string> output_is_input;
+  auto format_of = [&](FileId file) { return options.from.value_or(detect_format(sources.file(file).text())); };
+  const bool loaded = each_loaded_file(paths, sources, diagnostics, [&](const std::string&, FileId file) {
+    merging.file();
+    ReadOptions read_options;
+    read_options.format = format_of(file);
+    read_options.libsetplay_spelling = options.writer.sexpr.libsetplay;
+    read.emplace_back(file, *read_options.format);
+    const ir::Comments trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
+      merging.arrived(sp);
+      if (diagnostics.has_errors()) return;  // nothing will be written
+      if (merging.hold(sp)) return;
+      writer.count(sp);
+      ++streamed;
+    }, read_options);
+    merging.file_ended(trailing);
+  }, options.output_file, &output_is_input);
+  if (output_is_input) {
+    result.outcome = Outcome::output_is_input;
+    result.output_is_input = *output_is_input;
+    return result;
+  }
+  const std::size_t files = merging.files();
+  if (!loaded || diagnostics.has_errors()) {
     result.outcome = finish(!loaded ? Outcome::io_failed : Outcome::input_errors, diagnostics, files, sources, consumer,
                             result.summary);
     return result;
   }
-  if (files > 1) {
-    const std::set<std::string> taken(real_names.begin(), real_names.end());
-    std::size_t next = 0;
-    for (ir::Setplay& sp : held) {
-      if (!sp.name_invented) continue;
-      do {
-        sp.name = fmt::format("setplay{}", next++);
-      } while (taken.count(sp.name) != 0);
-    }
+  std::vector<ir::Setplay>& held = merging.held();
+  for (const ir::Setplay& sp : held) writer.count(sp);
+  writer.count_trailing(merging.trailing());
+
+  Merging again;  // the same comments moved, so the same setplays
+  std::size_t index = 0;
+  for (const auto& [file, format] : read) {
+    again.file();
+    ReadOptions read_options;
+    read_options.format = format;
+    read_options.libsetplay_spelling = options.writer.sexpr.libsetplay;
+    DiagnosticEngine heard_before;
+    const ir::Comments trailing = read_source_each(sources, file, heard_before, [&](ir::Setplay&& sp) {
+      again.arrived(sp);
+      if (index++ < streamed) writer.write(sp);
+    }, read_options);
+    again.file_ended(trailing);
   }
-  for (ir::Setplay& sp : held) emit(std::move(sp));
-  held.clear();
-  sink(writer.finish(carried));
-  result.output = std::move(collected);
+  for (const ir::Setplay& sp : held) writer.write(sp);
+  if (auto bytes = writer.finish(merging.trailing())) {
+    result.output = std::move(*bytes);
+  } else {
+    result.outcome = Outcome::input_errors;
+  }
   finish(result.outcome, diagnostics, files, sources, consumer, result.summary);
   return result;
 }
@@ -221,31 +318,7 @@ FormatResult format(const std::vector<std::string>& paths, const FormatOptions& 
 ConvertResult convert(const std::vector<std::string>& paths, const ConvertOptions& options, SourceManager& sources,
                       DiagnosticConsumer& consumer) {
   if (options.to != Target::binary) return convert_text(paths, options, sources, consumer);
-  ConvertResult result;
-  DiagnosticEngine diagnostics(options.max_errors);
-  ReadOptions read;
-  read.format = options.from;
-  read.libsetplay_spelling = options.writer.sexpr.libsetplay;
-  Inputs inputs = read_inputs(paths, sources, diagnostics, read, options.output_file);
-  if (inputs.output_is_input) {
-    result.outcome = Outcome::output_is_input;
-    result.output_is_input = *inputs.output_is_input;
-    return result;
-  }
-  const std::size_t files = inputs.files.size();
-  if (inputs.io_failed || diagnostics.has_errors()) {
-    result.outcome = finish(inputs.io_failed ? Outcome::io_failed : Outcome::input_errors, diagnostics, files, sources,
-                            consumer, result.summary);
-    return result;
-  }
-  ir::Playbook book = merge(inputs.files);
-  if (auto bytes = write_binary(book, diagnostics, BinaryWriteOptions{options.strip})) {
-    result.output = std::move(*bytes);
-  } else {
-    result.outcome = Outcome::input_errors;
-  }
-  finish(result.outcome, diagnostics, files, sources, consumer, result.summary);
-  return result;
+  return convert_binary(paths, options, sources, consumer);
 }
 
 ConvertResult encode(const std::vector<std::string>& paths, const EncodeOptions& options, SourceManager& sources,
