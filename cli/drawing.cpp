@@ -15,6 +15,8 @@ namespace setplay::cli {
 
 namespace {
 
+constexpr std::size_t kPrintBatch = 4096;  // diagnostics rendered at a time
+
 // The setplay's name; for several, the file's name without its folder and
 // extension (or "setplays" for several files) and how many there are.
 std::string page_title(const Inputs& inputs, const ir::Playbook& playbook) {
@@ -119,11 +121,16 @@ int draw_each(std::string_view verb, const CommonOptions& common, const std::str
     }, read);
   }, output, &writes_input);
   if (writes_input) return output_is_input(verb, output, *writes_input);
-  if (!diagnostics.has_errors()) {
-    for (std::vector<Diagnostic>& found : findings) {
-      if (diagnostics.has_errors()) break;
-      for (Diagnostic& d : found) diagnostics.report(std::move(d));
+  // Printed as they are reported, in batches, so that the findings are not
+  // held twice (here and in the engine): the same text in the same order.
+  printer.flush(diagnostics, sources);
+  for (std::vector<Diagnostic>& found : findings) {
+    if (diagnostics.has_errors()) break;
+    for (Diagnostic& d : found) {
+      diagnostics.report(std::move(d));
+      if (diagnostics.diagnostics().size() >= kPrintBatch) printer.flush(diagnostics, sources);
     }
+    std::vector<Diagnostic>().swap(found);
   }
   printer.flush(diagnostics, sources);
   if (!loaded || diagnostics.has_errors()) {
