@@ -12,6 +12,7 @@
 #include "trace.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -87,6 +88,14 @@ class Decoder {
       return empty;
     }
     return pb;
+  }
+
+  // run(), each setplay handed to `each` as soon as it is decoded; returns
+  // the trailing comments (none after a problem).
+  ir::Comments run_each(const std::function<void(ir::Setplay&&)>& each) {
+    each_ = &each;
+    ir::Playbook pb = run();
+    return std::move(pb.trailing_comments);
   }
 
  private:
@@ -844,7 +853,15 @@ class Decoder {
 
   void setplays(ir::Playbook& pb) {
     std::size_t n = count("the setplay list");
-    for (std::size_t i = 0; i < n; ++i) sized("a setplay", [&] { pb.setplays.push_back(setplay(i)); });
+    for (std::size_t i = 0; i < n; ++i) {
+      sized("a setplay", [&] {
+        if (each_ != nullptr) {
+          (*each_)(setplay(i));
+        } else {
+          pb.setplays.push_back(setplay(i));
+        }
+      });
+    }
   }
 
   std::string_view data_;
@@ -858,6 +875,7 @@ class Decoder {
   bool have_setplays_ = false;
   std::vector<std::string> strings_;
   Trace trace_;
+  const std::function<void(ir::Setplay&&)>* each_ = nullptr;  // run_each's handler
   std::size_t crc_at_ = 0;
   std::uint32_t crc_ = 0;
 };
@@ -879,6 +897,11 @@ bool is_binary_playbook(std::string_view bytes) {
 
 ir::Playbook read_binary(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics) {
   return binary::decode(sources.file(file).text(), file, diagnostics);
+}
+
+ir::Comments read_binary_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                              const std::function<void(ir::Setplay&&)>& handle) {
+  return binary::Decoder(sources.file(file).text(), file, diagnostics, nullptr).run_each(handle);
 }
 
 std::vector<BinaryField> annotate_binary(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics) {

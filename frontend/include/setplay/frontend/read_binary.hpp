@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,13 @@ bool is_binary_playbook(std::string_view bytes);
 // playbook (nothing of a damaged binary is trusted). The IR has no source
 // ranges and spells lists and references as the canonical writer does.
 ir::Playbook read_binary(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics);
+
+// Decodes like read_binary, handing each setplay to `handle` as soon as it
+// is decoded, and returns the comments after the last. The setplays before
+// a problem have been handed over by the time it is reported: a caller that
+// must use nothing of a damaged file reads it once to check it, then again.
+ir::Comments read_binary_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                              const std::function<void(ir::Setplay&&)>& handle);
 
 // One field of a binary file as the decoder read it, for `setplaytool dump`:
 // bytes [begin, end), what the field is, its value. A heading (a setplay, a
