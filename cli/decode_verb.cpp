@@ -31,13 +31,19 @@ int run_decode(int argc, char** argv) {
   SourceManager sources;
   DiagnosticEngine diagnostics(common.max_errors);
   auto files = load_binaries(common.paths, sources, diagnostics);
-  std::string text;
   if (files) {
+    // First every file is checked, its setplays dropped as they are decoded;
+    // the text is made in a second pass, once nothing is wrong, and written
+    // a setplay at a time, so that no playbook is held whole.
     LibsetplayCheck libsetplay;  // the files are written as one text: their ids are one set
     for (FileId file : *files) {
-      ir::Playbook book = read_binary(sources, file, diagnostics);
-      if (sexpr_options->libsetplay) libsetplay.playbook(book);
-      text += write_sexpr(book, *sexpr_options);
+      const std::size_t errors = diagnostics.error_count();
+      read_binary_each(sources, file, diagnostics, [](ir::Setplay&&) {});
+      // A damaged file gives no setplays to check, as read_binary's empty playbook.
+      if (sexpr_options->libsetplay && diagnostics.error_count() == errors) {
+        DiagnosticEngine heard_before;
+        read_binary_each(sources, file, heard_before, [&](ir::Setplay&& sp) { libsetplay.setplay(sp, file); });
+      }
     }
     libsetplay.finish(diagnostics);
   }
@@ -50,7 +56,15 @@ int run_decode(int argc, char** argv) {
     printer.summary(diagnostics);
     return kInputErrors;
   }
-  std::cout << text;
+  for (FileId file : *files) {
+    SexprStreamWriter out(*sexpr_options);
+    DiagnosticEngine heard_before;
+    const ir::Comments trailing = read_binary_each(sources, file, heard_before, [&](ir::Setplay&& sp) {
+      out.setplay(sp);
+      std::cout << out.take_text();
+    });
+    std::cout << out.finish(trailing);
+  }
   std::cout.flush();
   return kOk;
 }
