@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <type_traits>
+#include <string_view>
 #include <unordered_map>
 
 #include "overload.hpp"
@@ -104,11 +106,9 @@ class Encoder {
     std::vector<std::size_t> order(strings_.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return uses_[a] > uses_[b]; });
-    sorted_.clear();
-    for (std::size_t rank = 0; rank < order.size(); ++rank) {
-      sorted_.push_back(strings_[order[rank]]);
-      index_[strings_[order[rank]]] = rank;
-    }
+    rank_.assign(order.size(), 0);
+    for (std::size_t rank = 0; rank < order.size(); ++rank) rank_[order[rank]] = rank;
+    sorted_ = std::move(order);
   }
 
   // Second pass: the setplays counted, in the same order.
@@ -123,7 +123,8 @@ class Encoder {
     if (failed_) return std::nullopt;
     Bytes strings;
     put_varint(strings, sorted_.size());
-    for (const auto& s : sorted_) {
+    for (std::size_t i : sorted_) {
+      const std::string& s = strings_[i];
       put_varint(strings, s.size());
       strings += s;
     }
@@ -169,16 +170,19 @@ class Encoder {
 
   void str(Bytes& out, const std::string& s) {
     if (counting_) {
-      auto [it, added] = first_.try_emplace(s, strings_.size());
-      if (added) {
+      auto it = first_.find(s);
+      if (it == first_.end()) {
         strings_.push_back(s);
         uses_.push_back(0);
+        it = first_.emplace(strings_.back(), strings_.size() - 1).first;
       }
       ++uses_[it->second];
       return;
     }
-    put_varint(out, index_.at(s));
+    put_varint(out, index_of(s));
   }
+
+  std::uint64_t index_of(const std::string& s) const { return rank_[first_.at(s)]; }
 
   void uint(Bytes& out, std::int64_t v, const char* what) {
     if (v < 0) fail(what, "it is negative");
@@ -266,7 +270,7 @@ class Encoder {
         str(scratch, r->name);
         return 0;
       }
-      return index_.at(r->name) << 1;
+      return index_of(r->name) << 1;
     }
     const auto& f = std::get<ir::FixedPlayer>(p.value);
     if (f.number < 0 || f.number > (std::int64_t{1} << 59)) fail("a player number", "it is out of range");
@@ -538,7 +542,7 @@ class Encoder {
       if (counting_) {
         str(out, p.name);
       } else {
-        name = index_.at(p.name);
+        name = index_of(p.name);
       }
       put_varint(out, ((name << 2) | static_cast<std::uint64_t>(p.type)) + 1);
     }
@@ -560,11 +564,13 @@ class Encoder {
   unsigned depth_ = 0;
   std::size_t counted_ = 0;  // setplays
   Bytes setplays_;           // the written setplays, each after its size
-  std::vector<std::string> strings_;  // in order of first use
+  // Each string once (a deque: its elements never move, so the map's views
+  // stay good), in order of first use; the rest are numbers about it.
+  std::deque<std::string> strings_;
   std::vector<std::size_t> uses_;
-  std::unordered_map<std::string, std::size_t> first_;
-  std::vector<std::string> sorted_;  // the table: most used first
-  std::unordered_map<std::string, std::uint64_t> index_;
+  std::unordered_map<std::string_view, std::size_t> first_;  // into strings_
+  std::vector<std::size_t> sorted_;  // the table, most used first: indices into strings_
+  std::vector<std::uint64_t> rank_;  // by index into strings_: the place in the table
 };
 
 }  // namespace
