@@ -550,6 +550,28 @@ def batch_with_one_bad_file(tmp):
 
 
 @case
+def late_error_after_streaming(tmp):
+    # convert -o and graph -o write the temporary file while they read: an
+    # error in the last setplay, after megabytes of output were written,
+    # still leaves the target as it was and no temporary file.
+    good = "".join(setplay(name=f"sp{i}", sp_id=i) for i in range(1, 2500))
+    write(f"{tmp}/late.setplay", good + setplay(name="bad", sp_id=2500).replace(":waitTime 10", ":waitTime", 1))
+    write(f"{tmp}/good.setplay", good)
+    for args in (["convert", "--to", "xml", "-o", "out", "late.setplay"],
+                 ["convert", "--to", "dot", "-o", "out", "late.setplay"],
+                 ["graph", "-o", "out", "late.setplay"],
+                 ["graph", "-o", "out", "good.setplay", "late.setplay"]):
+        write(f"{tmp}/out", b"old content\n")
+        r = run(args, tmp, label=" ".join(args))
+        expect(r, 1, None, r"late\.setplay:\d+:\d+: error")
+        check(read(f"{tmp}/out") == b"old content\n" and not temp_files(tmp), f"{args}: out changed or temp left")
+    # The same inputs without the error give more than the 1 MiB written at a time.
+    r = run(["convert", "--to", "xml", "-o", "out", "good.setplay"], tmp)
+    expect(r, 0)
+    check(len(read(f"{tmp}/out")) > 2**20 and not temp_files(tmp), "the whole output")
+
+
+@case
 def full_device(tmp):
     if not os.path.exists("/dev/full"):
         raise Skip("no /dev/full")
