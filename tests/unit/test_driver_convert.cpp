@@ -1,8 +1,12 @@
 // driver::format, convert and encode without the CLI.
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "setplay/backends/binary_writer.hpp"
+#include "setplay/backends/xml_writer.hpp"
 #include "setplay/driver/convert.hpp"
 #include "setplay/driver/inputs.hpp"
 #include "temp_files.hpp"
@@ -155,4 +159,81 @@ TEST_CASE("convert refuses to write over an input, found where the paths are exp
   driver::EncodeOptions elsewhere;
   elsewhere.output_file = temp.write("out.spb", "");
   CHECK(driver::encode({input}, elsewhere, sources, collected).outcome == driver::Outcome::ok);
+}
+
+namespace {
+
+// What convert wrote before it streamed: every input read whole, merged,
+// and the playbook written at once.
+std::string written_whole(const std::vector<std::string>& paths, driver::Target to, bool strip = false) {
+  SourceManager sources;
+  DiagnosticEngine diagnostics;
+  driver::Inputs inputs = driver::read_inputs(paths, sources, diagnostics);
+  REQUIRE_FALSE(diagnostics.has_errors());
+  ir::Playbook book = driver::merge(inputs.files);
+  switch (to) {
+    case driver::Target::sexpr: return write_sexpr(book);
+    case driver::Target::xml: return write_xml(book);
+    case driver::Target::dot: return write_dot(book, driver::dot_options_for(book));
+    case driver::Target::binary: return write_binary(book, diagnostics, BinaryWriteOptions{strip}).value_or("");
+  }
+  return {};
+}
+
+std::vector<std::string> several_examples() {
+  const std::string dir = SETPLAY_EXAMPLES_DIR;
+  return {dir + "/restarts-playbook.setplay", dir + "/fig10-simpleCorner.setplay", dir + "/corner-short.setplay"};
+}
+
+}  // namespace
+
+TEST_CASE("convert with a sink writes a setplay at a time: the text of the merged playbook", "[driver]") {
+  const std::vector<std::string> inputs = several_examples();
+  for (driver::Target to : {driver::Target::sexpr, driver::Target::xml, driver::Target::dot}) {
+    std::vector<std::string> pieces;
+    driver::ConvertOptions options;
+    options.to = to;
+    options.sink = [&](std::string_view piece) { pieces.emplace_back(piece); };
+    SourceManager sources;
+    driver::CollectingConsumer collected;
+    driver::ConvertResult result = driver::convert(inputs, options, sources, collected);
+    REQUIRE(result.outcome == driver::Outcome::ok);
+    CHECK(result.output.empty());
+    std::string joined;
+    for (const std::string& piece : pieces) joined += piece;
+    CHECK(joined == written_whole(inputs, to));
+    CHECK(pieces.size() >= 3);  // four setplays: handed over while reading, not at the end
+  }
+}
+
+TEST_CASE("convert to binary in two passes gives the bytes of the merged playbook", "[driver]") {
+  TempFiles temp;
+  const std::vector<std::string> examples = several_examples();
+  // Stripped binaries have invented names, numbered again in the merge.
+  SourceManager encode_sources;
+  driver::CollectingConsumer encoded;
+  driver::EncodeOptions strip;
+  strip.strip = true;
+  const std::string a = temp.write("a.spb", driver::encode({examples[0]}, strip, encode_sources, encoded).output);
+  const std::string b = temp.write("b.spb", driver::encode({examples[1]}, strip, encode_sources, encoded).output);
+  for (const std::vector<std::string>& inputs :
+       {examples, std::vector<std::string>{a, examples[2], b}, std::vector<std::string>{examples[2], a, b}}) {
+    for (bool stripped : {false, true}) {
+      SourceManager sources;
+      driver::CollectingConsumer collected;
+      driver::ConvertOptions options;
+      options.to = driver::Target::binary;
+      options.strip = stripped;
+      driver::ConvertResult result = driver::convert(inputs, options, sources, collected);
+      REQUIRE(result.outcome == driver::Outcome::ok);
+      CHECK(result.output == written_whole(inputs, driver::Target::binary, stripped));
+    }
+  }
+  // And the text of the same merge, whose held setplays come after the streamed ones.
+  const std::vector<std::string> mixed{examples[2], a, examples[0], b};
+  SourceManager sources;
+  driver::CollectingConsumer collected;
+  driver::ConvertOptions options;
+  options.to = driver::Target::sexpr;
+  CHECK(driver::convert(mixed, options, sources, collected).output == written_whole(mixed, driver::Target::sexpr));
 }
