@@ -101,6 +101,8 @@ list(APPEND hostile_cases interrupted_write hard_links modes_and_attributes long
 list(APPEND hostile_cases same_input_twice output_is_input)
 # render stays linear, dot is bounded (issue 19, part 4).
 list(APPEND hostile_cases render_many_steps render_many_participants dot_timeout)
+# convert -o and graph -o write while they read (issue 18, memory).
+list(APPEND hostile_cases late_error_after_streaming)
 set(hostile_flags --build-type "${CMAKE_BUILD_TYPE}" --shim $<TARGET_FILE:setplay_fault_shim>)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
   list(APPEND hostile_flags --sanitized)
