@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <memory>
 #include <type_traits>
+#include <string_view>
 #include <unordered_map>
 
 #include "overload.hpp"
@@ -80,39 +83,63 @@ class Encoder {
  public:
   Encoder(DiagnosticEngine& diagnostics, bool strip) : diagnostics_(diagnostics), strip_(strip) {}
 
-  // First pass: only string uses are recorded.
-  void count(const ir::Playbook& pb) {
+  // First pass: only string uses are recorded, setplay by setplay and then
+  // the comments after the last one.
+  void count_setplay(const ir::Setplay& sp) {
     counting_ = true;
     Bytes scratch;
-    playbook(scratch, pb);
+    setplay(scratch, sp);
     counting_ = false;
+    ++counted_;
+  }
+
+  void count_trailing(const ir::Comments& trailing) {
+    if (strip_) return;
+    counting_ = true;
+    Bytes scratch;
+    comments(scratch, trailing);
+    counting_ = false;
+  }
+
+  // The table: most used first, ties in order of first use.
+  void rank() {
     std::vector<std::size_t> order(strings_.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return uses_[a] > uses_[b]; });
-    sorted_.clear();
-    for (std::size_t rank = 0; rank < order.size(); ++rank) {
-      sorted_.push_back(strings_[order[rank]]);
-      index_[strings_[order[rank]]] = rank;
-    }
+    rank_.assign(order.size(), 0);
+    for (std::size_t rank = 0; rank < order.size(); ++rank) rank_[order[rank]] = rank;
+    sorted_ = std::move(order);
   }
 
-  std::optional<Bytes> file(const ir::Playbook& pb) {
+  // Second pass: the setplays counted, in the same order.
+  void write_setplay(const ir::Setplay& sp) {
+    Bytes body;
+    setplay(body, sp);
+    put_varint(setplays_, body.size());
+    setplays_ += body;
+  }
+
+  std::optional<Bytes> file(const ir::Comments& trailing_comments) {
+    if (failed_) return std::nullopt;
     Bytes strings;
     put_varint(strings, sorted_.size());
-    for (const auto& s : sorted_) {
+    for (std::size_t i : sorted_) {
+      const std::string& s = strings_[i];
       put_varint(strings, s.size());
       strings += s;
     }
     Bytes setplays;
-    playbook(setplays, pb);
-    if (failed_) return std::nullopt;
+    put_varint(setplays, counted_);
+    setplays += setplays_;
+    setplays_.clear();
+    setplays_.shrink_to_fit();
 
     Bytes payload;
     section(payload, spb::kSectionStrings, strings);
     section(payload, spb::kSectionSetplays, setplays);
-    if (!strip_ && !pb.trailing_comments.empty()) {
+    if (!strip_ && !trailing_comments.empty()) {
       Bytes trailing;
-      comments(trailing, pb.trailing_comments);
+      comments(trailing, trailing_comments);
       section(payload, spb::kSectionTrailingComments, trailing);
     }
     Bytes out(reinterpret_cast<const char*>(spb::kMagic), 4);
@@ -143,16 +170,19 @@ class Encoder {
 
   void str(Bytes& out, const std::string& s) {
     if (counting_) {
-      auto [it, added] = first_.try_emplace(s, strings_.size());
-      if (added) {
+      auto it = first_.find(s);
+      if (it == first_.end()) {
         strings_.push_back(s);
         uses_.push_back(0);
+        it = first_.emplace(strings_.back(), strings_.size() - 1).first;
       }
       ++uses_[it->second];
       return;
     }
-    put_varint(out, index_.at(s));
+    put_varint(out, index_of(s));
   }
+
+  std::uint64_t index_of(const std::string& s) const { return rank_[first_.at(s)]; }
 
   void uint(Bytes& out, std::int64_t v, const char* what) {
     if (v < 0) fail(what, "it is negative");
@@ -240,7 +270,7 @@ class Encoder {
         str(scratch, r->name);
         return 0;
       }
-      return index_.at(r->name) << 1;
+      return index_of(r->name) << 1;
     }
     const auto& f = std::get<ir::FixedPlayer>(p.value);
     if (f.number < 0 || f.number > (std::int64_t{1} << 59)) fail("a player number", "it is out of range");
@@ -512,7 +542,7 @@ class Encoder {
       if (counting_) {
         str(out, p.name);
       } else {
-        name = index_.at(p.name);
+        name = index_of(p.name);
       }
       put_varint(out, ((name << 2) | static_cast<std::uint64_t>(p.type)) + 1);
     }
@@ -527,39 +557,52 @@ class Encoder {
     }
   }
 
-  void playbook(Bytes& out, const ir::Playbook& pb) {
-    put_varint(out, pb.setplays.size());
-    for (const auto& sp : pb.setplays) {
-      Bytes body;
-      setplay(body, sp);
-      put_varint(out, body.size());
-      out += body;
-    }
-    if (counting_ && !strip_) {
-      Bytes scratch;
-      comments(scratch, pb.trailing_comments);
-    }
-  }
-
   DiagnosticEngine& diagnostics_;
   bool strip_;
   bool counting_ = false;
   bool failed_ = false;
   unsigned depth_ = 0;
-  std::vector<std::string> strings_;  // in order of first use
+  std::size_t counted_ = 0;  // setplays
+  Bytes setplays_;           // the written setplays, each after its size
+  // Each string once (a deque: its elements never move, so the map's views
+  // stay good), in order of first use; the rest are numbers about it.
+  std::deque<std::string> strings_;
   std::vector<std::size_t> uses_;
-  std::unordered_map<std::string, std::size_t> first_;
-  std::vector<std::string> sorted_;  // the table: most used first
-  std::unordered_map<std::string, std::uint64_t> index_;
+  std::unordered_map<std::string_view, std::size_t> first_;  // into strings_
+  std::vector<std::size_t> sorted_;  // the table, most used first: indices into strings_
+  std::vector<std::uint64_t> rank_;  // by index into strings_: the place in the table
 };
 
 }  // namespace
 
 std::optional<std::string> write_binary(const ir::Playbook& playbook, DiagnosticEngine& diagnostics,
                                         const BinaryWriteOptions& options) {
-  Encoder encoder(diagnostics, options.strip);
-  encoder.count(playbook);
-  return encoder.file(playbook);
+  BinaryStreamWriter out(diagnostics, options);
+  for (const ir::Setplay& sp : playbook.setplays) out.count(sp);
+  out.count_trailing(playbook.trailing_comments);
+  for (const ir::Setplay& sp : playbook.setplays) out.write(sp);
+  return out.finish(playbook.trailing_comments);
+}
+
+struct BinaryStreamWriter::Impl : Encoder {
+  using Encoder::Encoder;
+  bool ranked = false;
+};
+
+BinaryStreamWriter::BinaryStreamWriter(DiagnosticEngine& diagnostics, const BinaryWriteOptions& options)
+    : impl_(std::make_unique<Impl>(diagnostics, options.strip)) {}
+BinaryStreamWriter::~BinaryStreamWriter() = default;
+void BinaryStreamWriter::count(const ir::Setplay& sp) { impl_->count_setplay(sp); }
+void BinaryStreamWriter::count_trailing(const ir::Comments& trailing) { impl_->count_trailing(trailing); }
+void BinaryStreamWriter::write(const ir::Setplay& sp) {
+  if (!impl_->ranked) impl_->rank();
+  impl_->ranked = true;
+  impl_->write_setplay(sp);
+}
+std::optional<std::string> BinaryStreamWriter::finish(const ir::Comments& trailing) {
+  if (!impl_->ranked) impl_->rank();
+  impl_->ranked = true;
+  return impl_->file(trailing);
 }
 
 }  // namespace setplay
