@@ -151,6 +151,16 @@ int output_is_input(std::string_view verb, const std::string& output, const std:
   return kUsageOrIo;
 }
 
+int no_setplay_named(std::string_view verb, const std::string& name, const std::vector<std::string>& names) {
+  std::cerr << "setplaytool " << verb << ": error: no setplay named `" << name << "`";
+  if (!names.empty()) {
+    std::cerr << "; there are:";
+    for (const std::string& n : names) std::cerr << " `" << n << "`";
+  }
+  std::cerr << '\n';
+  return kInputErrors;
+}
+
 int check_binary_stdout(std::string_view verb, const std::string& output) {
   if ((output.empty() || output == "-") && isatty(STDOUT_FILENO) != 0) {
     std::cerr << fmt::format("setplaytool {}: error: binary output is not written to a terminal: give -o FILE "

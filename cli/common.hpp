@@ -73,6 +73,10 @@ using driver::expand_paths;
 // the usage error for `input` and returns 2.
 int output_is_input(std::string_view verb, const std::string& output, const std::string& input);
 
+// `--setplay NAME` matched none of the setplays read (`names`): prints the
+// error with the names there are and returns 1.
+int no_setplay_named(std::string_view verb, const std::string& name, const std::vector<std::string>& names);
+
 // Binary output (encode, convert --to binary, graph --render png) goes to
 // standard output only when that is not a terminal. Prints the usage error
 // and returns 2, or -1.

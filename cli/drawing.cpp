@@ -68,15 +68,7 @@ int load_for_drawing(std::string_view verb, const CommonOptions& common, const s
       }
     }
   }
-  if (!setplay_name.empty() && input.playbook.setplays.empty()) {
-    std::cerr << "setplaytool " << verb << ": error: no setplay named `" << setplay_name << "`";
-    if (!names.empty()) {
-      std::cerr << "; there are:";
-      for (const std::string& n : names) std::cerr << " `" << n << "`";
-    }
-    std::cerr << '\n';
-    return kInputErrors;
-  }
+  if (!setplay_name.empty() && input.playbook.setplays.empty()) return no_setplay_named(verb, setplay_name, names);
   if (input.playbook.setplays.empty()) {
     std::cerr << "setplaytool " << verb << ": error: the input holds no setplay to draw\n";
     return kInputErrors;
@@ -137,15 +129,7 @@ int draw_each(std::string_view verb, const CommonOptions& common, const std::str
     printer.summary(diagnostics);
     return !loaded ? kUsageOrIo : kInputErrors;
   }
-  if (!setplay_name.empty() && drawn == 0) {
-    std::cerr << "setplaytool " << verb << ": error: no setplay named `" << setplay_name << "`";
-    if (!names.empty()) {
-      std::cerr << "; there are:";
-      for (const std::string& n : names) std::cerr << " `" << n << "`";
-    }
-    std::cerr << '\n';
-    return kInputErrors;
-  }
+  if (!setplay_name.empty() && drawn == 0) return no_setplay_named(verb, setplay_name, names);
   if (drawn == 0) {
     std::cerr << "setplaytool " << verb << ": error: the input holds no setplay to draw\n";
     return kInputErrors;

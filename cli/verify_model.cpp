@@ -32,16 +32,8 @@ int load_for_model(std::string_view verb, const CommonOptions& common, const std
     }
   }
   if (input.setplays.empty()) {
-    if (setplay_name.empty()) {
-      std::cerr << "setplaytool " << verb << ": error: the input holds no setplay\n";
-    } else {
-      std::cerr << "setplaytool " << verb << ": error: no setplay named `" << setplay_name << "`";
-      if (!names.empty()) {
-        std::cerr << "; there are:";
-        for (const std::string& n : names) std::cerr << " `" << n << "`";
-      }
-      std::cerr << '\n';
-    }
+    if (!setplay_name.empty()) return no_setplay_named(verb, setplay_name, names);
+    std::cerr << "setplaytool " << verb << ": error: the input holds no setplay\n";
     return kInputErrors;
   }
   return -1;

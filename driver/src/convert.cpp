@@ -157,6 +157,23 @@ class TextWriter {
   std::optional<DotStreamWriter> dot_;
 };
 
+// How convert reads one input: in the syntax given or detected, with the
+// spelling notes the libsetplay dialect needs.
+ReadOptions read_options_of(const ConvertOptions& options, const SourceManager& sources, FileId file) {
+  ReadOptions read;
+  read.format = options.from.value_or(detect_format(sources.file(file).text()));
+  read.libsetplay_spelling = options.writer.sexpr.libsetplay;
+  return read;
+}
+
+// A run whose `-o` is its input `input`: nothing is written.
+ConvertResult writes_an_input(std::string input) {
+  ConvertResult result;
+  result.outcome = Outcome::output_is_input;
+  result.output_is_input = std::move(input);
+  return result;
+}
+
 // convert to a text target, each setplay written as it is read: the same
 // output and diagnostics as reading every input, merging them and writing
 // the playbook (read_inputs, merge), without holding it. What the target
@@ -182,9 +199,6 @@ ConvertResult convert_text(const std::vector<std::string>& paths, const ConvertO
   std::optional<std::string> output_is_input;
   const bool loaded = each_loaded_file(paths, sources, diagnostics, [&](const std::string&, FileId file) {
     merging.file();
-    ReadOptions read_options;
-    read_options.format = options.from.value_or(detect_format(sources.file(file).text()));
-    read_options.libsetplay_spelling = options.writer.sexpr.libsetplay;
     const ir::Comments trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
       // XML's limits are checked per input, where the positions still fit;
       // both checks see each input's setplays as read, before merging.
@@ -193,14 +207,10 @@ ConvertResult convert_text(const std::vector<std::string>& paths, const ConvertO
       merging.arrived(sp);
       if (diagnostics.has_errors() || xml_findings.has_errors()) writing = false;
       if (writing && !merging.hold(sp)) emit(std::move(sp));
-    }, read_options);
+    }, read_options_of(options, sources, file));
     merging.file_ended(trailing);
   }, options.output_file, &output_is_input);
-  if (output_is_input) {
-    result.outcome = Outcome::output_is_input;
-    result.output_is_input = *output_is_input;
-    return result;
-  }
+  if (output_is_input) return writes_an_input(std::move(*output_is_input));
   if (loaded && !diagnostics.has_errors()) {
     diagnostics.merge(xml_findings.take());
     if (libsetplay_check) libsetplay.finish(diagnostics);  // one playbook is written: its ids are one set
@@ -228,16 +238,13 @@ ConvertResult convert_binary(const std::vector<std::string>& paths, const Conver
   DiagnosticEngine diagnostics(options.max_errors);
   BinaryStreamWriter writer(diagnostics, BinaryWriteOptions{options.strip});
   Merging merging;
-  std::vector<std::pair<FileId, InputFormat>> read;
+  std::vector<std::pair<FileId, ReadOptions>> read;  // each input as the first pass read it
   std::size_t streamed = 0;  // the setplays before the first held one
   std::optional<std::string> output_is_input;
-  auto format_of = [&](FileId file) { return options.from.value_or(detect_format(sources.file(file).text())); };
   const bool loaded = each_loaded_file(paths, sources, diagnostics, [&](const std::string&, FileId file) {
     merging.file();
-    ReadOptions read_options;
-    read_options.format = format_of(file);
-    read_options.libsetplay_spelling = options.writer.sexpr.libsetplay;
-    read.emplace_back(file, *read_options.format);
+    const ReadOptions read_options = read_options_of(options, sources, file);
+    read.emplace_back(file, read_options);
     const ir::Comments trailing = read_source_each(sources, file, diagnostics, [&](ir::Setplay&& sp) {
       merging.arrived(sp);
       if (diagnostics.has_errors()) return;  // nothing will be written
@@ -247,11 +254,7 @@ ConvertResult convert_binary(const std::vector<std::string>& paths, const Conver
     }, read_options);
     merging.file_ended(trailing);
   }, options.output_file, &output_is_input);
-  if (output_is_input) {
-    result.outcome = Outcome::output_is_input;
-    result.output_is_input = *output_is_input;
-    return result;
-  }
+  if (output_is_input) return writes_an_input(std::move(*output_is_input));
   const std::size_t files = merging.files();
   if (!loaded || diagnostics.has_errors()) {
     result.outcome = finish(!loaded ? Outcome::io_failed : Outcome::input_errors, diagnostics, files, sources, consumer,
@@ -264,11 +267,8 @@ ConvertResult convert_binary(const std::vector<std::string>& paths, const Conver
 
   Merging again;  // the same comments moved, so the same setplays
   std::size_t index = 0;
-  for (const auto& [file, format] : read) {
+  for (const auto& [file, read_options] : read) {
     again.file();
-    ReadOptions read_options;
-    read_options.format = format;
-    read_options.libsetplay_spelling = options.writer.sexpr.libsetplay;
     DiagnosticEngine heard_before;
     const ir::Comments trailing = read_source_each(sources, file, heard_before, [&](ir::Setplay&& sp) {
       again.arrived(sp);
