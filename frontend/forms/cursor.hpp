@@ -89,6 +89,23 @@ std::optional<ir::CompareOp> compare_op_word(C& c, std::string_view text, Locati
                      [](Location l, std::string_view t) { return diag::unknown_comparison(l, t); });
 }
 
+// A form of one keyword (`(bpos :region R)`, `(playerRole :roleName N)`):
+// the value `read(args)` gives for it, or nothing when the form is
+// incomplete or the value bad (reported). `range` gets the form's range once
+// the form is read.
+template <typename C, typename Read>
+auto read_single(C& c, FormId id, SourceRange& range, Read read)
+    -> decltype(read(std::declval<typename C::Keywords&>())) {
+  typename C::Keywords args(c, id);
+  if (!args.opened()) return std::nullopt;
+  decltype(read(args)) value;
+  while (args.next()) value = read(args);
+  const bool complete = args.finish();
+  range = args.range();
+  if (!complete) return std::nullopt;
+  return value;
+}
+
 // The item reader of a list: reads one item with `read` (a construct reader
 // such as `read_step<C>`, or a cursor member such as `&C::action`), appends
 // it to `to` when it was read, and says whether it was.

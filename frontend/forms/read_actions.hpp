@@ -41,13 +41,8 @@ std::optional<ir::Action> read_action(C& c) {
   }
   // The forms of one keyword: a region, players or a decimal.
   auto single = [&](FormId id, auto read, auto make) -> std::optional<ir::Action> {
-    typename C::Keywords args(c, id);
-    if (!args.opened()) return std::nullopt;
-    decltype(read(args)) value;
-    while (args.next()) value = read(args);
-    bool complete = args.finish();
-    act.range = args.range();
-    if (!complete || !value) return std::nullopt;
+    auto value = read_single(c, id, act.range, read);
+    if (!value) return std::nullopt;
     act.value = make(std::move(*value));
     return std::move(act);
   };

@@ -60,13 +60,8 @@ std::optional<ir::Condition> read_condition(C& c) {
     return cond;
   }
   if (h == "bpos") {
-    typename C::Keywords args(c, FormId::bpos);
-    if (!args.opened()) return std::nullopt;
-    std::optional<ir::Region> r;
-    while (args.next()) r = args.region();
-    bool complete = args.finish();
-    cond.range = args.range();
-    if (!complete || !r) return std::nullopt;
+    auto r = read_single(c, FormId::bpos, cond.range, [](auto& args) { return args.region(); });
+    if (!r) return std::nullopt;
     cond.value = ir::CondBallPos{std::move(*r)};
     return cond;
   }
@@ -99,13 +94,8 @@ std::optional<ir::Condition> read_condition(C& c) {
     return cond;
   }
   if (assemble::is_players_condition(h)) {
-    typename C::Keywords args(c, FormId::bowner);
-    if (!args.opened()) return std::nullopt;
-    std::optional<ir::PlayerList> players;
-    while (args.next()) players = args.player_list();
-    bool complete = args.finish();
-    cond.range = args.range();
-    if (!complete || !players) return std::nullopt;
+    auto players = read_single(c, FormId::bowner, cond.range, [](auto& args) { return args.player_list(); });
+    if (!players) return std::nullopt;
     cond.value = assemble::players_condition(h, std::move(*players));
     return cond;
   }

@@ -110,17 +110,13 @@ std::optional<ir::Region> read_region(C& c) {
     return ir::Region{std::move(*p), range};
   }
   if (h == "regNamed") {
-    typename C::Keywords args(c, FormId::reg_named);
-    if (!args.opened()) return std::nullopt;
-    std::optional<std::string> name;
-    SourceRange name_range;
-    while (args.next()) {
+    SourceRange name_range, range;
+    auto name = read_single(c, FormId::reg_named, range, [&](auto& args) {
       name_range = args.value_range();
-      name = args.name_value("a region name");
-    }
-    bool complete = args.finish();
-    if (!complete || !name) return std::nullopt;
-    return ir::Region{ir::RegNamed{*name, name_range}, args.range()};
+      return args.name_value("a region name");
+    });
+    if (!name) return std::nullopt;
+    return ir::Region{ir::RegNamed{*name, name_range}, range};
   }
   if (h == "arc") {
     typename C::Keywords args(c, FormId::arc);

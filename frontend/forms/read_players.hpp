@@ -25,13 +25,9 @@ std::optional<ir::PlayerRef> read_player_ref(C& c, bool declaring) {
   auto head = c.head(Kind::player);
   if (!head) return std::nullopt;
   if (*head == "playerRole") {
-    typename C::Keywords args(c, FormId::player_role);
-    if (!args.opened()) return std::nullopt;
-    std::optional<std::string> name;
-    while (args.next()) name = args.name_value();
-    bool complete = args.finish();
-    SourceRange range = args.range();
-    if (!complete || !name) return std::nullopt;
+    SourceRange range;
+    auto name = read_single(c, FormId::player_role, range, [](auto& args) { return args.name_value(); });
+    if (!name) return std::nullopt;
     return ir::PlayerRef{ir::RoleRef{*name, c.role_form_is_bare(declaring), range}, range};
   }
   typename C::Keywords args(c, FormId::player);

@@ -31,16 +31,11 @@ std::optional<ir::Parameter> read_parameter(C& c) {
   auto head = c.head(Kind::parameter);
   if (!head) return std::nullopt;
   param.type = *param_type(*head);
-  typename C::Keywords args(c, FormId::param_integer);
-  if (!args.opened()) return std::nullopt;
-  std::optional<std::string> name;
-  while (args.next()) {
+  auto name = read_single(c, FormId::param_integer, param.range, [&](auto& args) {
     param.name_range = args.value_range();
-    name = args.name_value("a parameter name");
-  }
-  bool complete = args.finish();
-  param.range = args.range();
-  if (!complete || !name) return std::nullopt;
+    return args.name_value("a parameter name");
+  });
+  if (!name) return std::nullopt;
   param.name = std::move(*name);
   return param;
 }
