@@ -98,6 +98,14 @@ class Decoder {
   SourceRange span(std::size_t begin) const {
     return {static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(std::max(pos_, begin + 1))};
   }
+  // The node `body` reads, with its span.
+  template <typename Node>
+  Node spanned(Node (Decoder::*body)()) {
+    const std::size_t begin = pos_;
+    Node n = (this->*body)();
+    n.range = span(begin);
+    return n;
+  }
   Location at(std::size_t offset) const {
     auto o = static_cast<std::uint32_t>(offset);
     return Location{file_, {o, o + 1}, Precision::byte_offset};
@@ -112,13 +120,11 @@ class Decoder {
   }
 
   // ------------------------------------------------------------ trace
-  // The field read from `begin` up to here (trace.hpp).
+  // The field read from `begin` up to here (trace.hpp); trace_ also names
+  // and extends fields.
   void field(std::size_t begin, std::string_view what, std::string value) {
     trace_.field(begin, pos_, what, std::move(value));
   }
-  std::size_t last_field() const { return trace_.last(); }
-  void extend(std::size_t index) { trace_.extend(index, pos_); }
-  void describe(std::size_t index, std::string_view text) { trace_.describe(index, text); }
 
   // ------------------------------------------------------------ bytes
   std::uint8_t raw_byte(std::string_view what) {
@@ -169,7 +175,7 @@ class Decoder {
   const std::string& str(std::string_view what) {
     const std::size_t start = pos_;
     const std::string& s = string_at(varint(what), start);
-    describe(last_field(), quoted(s));
+    trace_.describe(trace_.last(), quoted(s));
     return s;
   }
   // A string read where the text syntax needs a name (see lexical::is_setplay_name).
@@ -233,7 +239,7 @@ class Decoder {
     if (major != spb::kMajor) stop(diag::binary_version(at(4), major, minor, spb::kMajor));
     const std::size_t flags_at = pos_;
     std::uint64_t flags = varint("the flags");
-    if (flags & spb::kFlagStripped) describe(last_field(), "stripped");
+    if (flags & spb::kFlagStripped) trace_.describe(trace_.last(), "stripped");
     if ((flags & ~spb::kKnownFlags) != 0) stop(diag::binary_unknown_flags(at(flags_at), flags & ~spb::kKnownFlags));
     stripped_ = (flags & spb::kFlagStripped) != 0;
     const std::size_t length_at = pos_;
@@ -314,12 +320,6 @@ class Decoder {
     if (v == spb::kCommented) bad(start, what, "two comment prefixes");
     return v;
   }
-  std::uint8_t tag_after_comments(ir::Comments& out, std::string_view what) {
-    return after_comments(out, what, &Decoder::byte);
-  }
-  std::uint64_t varint_after_comments(ir::Comments& out, std::string_view what) {
-    return after_comments(out, what, &Decoder::varint);
-  }
 
   // ------------------------------------------------------------ scalars
   ir::ParamType param_type(std::uint64_t t, std::size_t offset) {
@@ -379,14 +379,21 @@ class Decoder {
     p.name = name("a parameter name", "parameter name");
     return p;
   }
-  double number() {
+  // A number's first byte and its value, described in the trace; no value
+  // for a parameter, whose name follows.
+  std::pair<std::uint8_t, std::optional<double>> number_or_param() {
     const std::size_t start = pos_;
     std::uint8_t b = byte("a number");
-    const std::size_t f = last_field();
+    const std::size_t f = trace_.last();
     auto d = number_from(b, start);
-    extend(f);
+    trace_.extend(f, pos_);
+    if (d) trace_.describe(f, ir::format_number(*d));
+    return {b, d};
+  }
+  double number() {
+    const std::size_t start = pos_;
+    const std::optional<double> d = number_or_param().second;
     if (!d) bad(start, "number", "a parameter is not allowed here");
-    describe(f, ir::format_number(*d));
     return *d;
   }
   // `:waitTime`, `:abortTime`: not negative.
@@ -399,12 +406,8 @@ class Decoder {
 
   ir::DecimalValue decimal_value() {
     const std::size_t start = pos_;
-    std::uint8_t b = byte("a number");
-    const std::size_t f = last_field();
-    auto d = number_from(b, start);
-    extend(f);
+    auto [b, d] = number_or_param();
     if (!d) return ir::DecimalValue{param_after(b, start, ir::ParamType::decimal), {}};
-    describe(f, ir::format_number(*d));
     return ir::DecimalValue{ir::Number{*d, {}}, {}};
   }
   // `ppos :min`/`:max`: a count of players or an integer parameter.
@@ -432,7 +435,7 @@ class Decoder {
   ir::PlayerRef player_from(std::uint64_t v, std::size_t start, bool declaring) {
     if ((v & 1) == 0) {
       const std::string& role = checked_name(string_at(v >> 1, start), start, "role name");
-      describe(last_field(), fmt::format("role {}", quoted(role)));
+      trace_.describe(trace_.last(), fmt::format("role {}", quoted(role)));
       return ir::PlayerRef{ir::RoleRef{role, !declaring, span(start)}, span(start)};
     }
     std::uint64_t w = v >> 1;
@@ -441,7 +444,7 @@ class Decoder {
     if ((w >> 2) > static_cast<std::uint64_t>(limits::kMaxJersey)) {
       bad(start, "player", fmt::format("number {} is not in 0..{}", w >> 2, limits::kMaxJersey));
     }
-    describe(last_field(), fmt::format("player {} {}", ir::name(team), w >> 2));
+    trace_.describe(trace_.last(), fmt::format("player {} {}", ir::name(team), w >> 2));
     return ir::PlayerRef{ir::FixedPlayer{team, static_cast<std::int64_t>(w >> 2), false, span(start)}, span(start)};
   }
   ir::PlayerRef player(bool declaring = false) {
@@ -479,7 +482,7 @@ class Decoder {
   }
   ir::Point point_body(std::uint8_t t, std::size_t start) {
     ir::Point p;
-    const std::size_t tag_field = last_field();
+    const std::size_t tag_field = trace_.last();
     switch (t) {
       case spb::kPtFixed: {
         ir::DecimalValue x = decimal_value();
@@ -508,21 +511,24 @@ class Decoder {
         }
         stop(diag::binary_bad_tag(at(start), "point", t));
     }
-    describe(tag_field, point_name(p.value.index()));
+    trace_.describe(tag_field, point_name(p.value.index()));
     return p;
   }
 
-  ir::Region region() {
-    const std::size_t begin = pos_;
-    ir::Region r = region_body();
-    r.range = span(begin);
-    return r;
+  // `triang`, `rec`: their fixed number of points.
+  template <typename Shape>
+  Shape corners() {
+    Shape shape;
+    for (auto& p : shape.points) p = point();
+    return shape;
   }
+
+  ir::Region region() { return spanned(&Decoder::region_body); }
   ir::Region region_body() {
     Level level(*this);
     const std::size_t start = pos_;
     std::uint8_t t = byte("a region tag");
-    const std::size_t tag_field = last_field();
+    const std::size_t tag_field = trace_.last();
     ir::Region r;
     // A bare parameter name where a region stands reads as a region
     // parameter; the writer never puts an untyped point parameter here, and
@@ -534,18 +540,8 @@ class Decoder {
     }
     switch (t) {
       case spb::kRegNamed: r.value = ir::RegNamed{name("a region name", "region name"), {}}; break;
-      case spb::kRegTriang: {
-        ir::Triang tr;
-        for (auto& p : tr.points) p = point();
-        r.value = std::move(tr);
-        break;
-      }
-      case spb::kRegRec: {
-        ir::Rec rec;
-        for (auto& p : rec.points) p = point();
-        r.value = std::move(rec);
-        break;
-      }
+      case spb::kRegTriang: r.value = corners<ir::Triang>(); break;
+      case spb::kRegRec: r.value = corners<ir::Rec>(); break;
       case spb::kRegParam: r.value = named_param(std::nullopt); break;
       default:
         if (t >= spb::kRegParamTyped && t < spb::kRegParamTyped + 4) {
@@ -563,7 +559,7 @@ class Decoder {
           stop(diag::binary_bad_tag(at(start), "region", t));
         }
     }
-    describe(tag_field, region_name(r.value.index()));
+    trace_.describe(tag_field, region_name(r.value.index()));
     return r;
   }
 
@@ -583,21 +579,16 @@ class Decoder {
     std::size_t field;
     const Node& node;
     std::string_view (*name)(std::size_t);
-    ~NamedOnReturn() { d.describe(field, name(node.value.index())); }
+    ~NamedOnReturn() { d.trace_.describe(field, name(node.value.index())); }
   };
 
-  ir::Action action() {
-    const std::size_t begin = pos_;
-    ir::Action a = action_body();
-    a.range = span(begin);
-    return a;
-  }
+  ir::Action action() { return spanned(&Decoder::action_body); }
   ir::Action action_body() {
     Level level(*this);
     ir::Action a;
-    std::uint8_t t = tag_after_comments(a.comments, "an action tag");
+    std::uint8_t t = after_comments(a.comments, "an action tag", &Decoder::byte);
     const std::size_t tag_at = pos_ - 1;
-    NamedOnReturn named{*this, last_field(), a, &action_name};
+    NamedOnReturn named{*this, trace_.last(), a, &action_name};
     using F = syntax::FormId;
     const auto [row, sub] = row_of(syntax::Kind::action, t, tag_at, "action");
     if (syntax::emplace_empty(a.value, syntax::place_in_kind(row))) return a;
@@ -650,18 +641,13 @@ class Decoder {
   }
 
   // ------------------------------------------------------------ conditions
-  ir::Condition condition() {
-    const std::size_t begin = pos_;
-    ir::Condition c = condition_body();
-    c.range = span(begin);
-    return c;
-  }
+  ir::Condition condition() { return spanned(&Decoder::condition_body); }
   ir::Condition condition_body() {
     Level level(*this);
     ir::Condition c;
-    std::uint8_t t = tag_after_comments(c.comments, "a condition tag");
+    std::uint8_t t = after_comments(c.comments, "a condition tag", &Decoder::byte);
     const std::size_t tag_at = pos_ - 1;
-    NamedOnReturn named{*this, last_field(), c, &condition_name};
+    NamedOnReturn named{*this, trace_.last(), c, &condition_name};
     using F = syntax::FormId;
     const auto [row, sub] = row_of(syntax::Kind::condition, t, tag_at, "condition");
     if (syntax::emplace_empty(c.value, syntax::place_in_kind(row))) return c;
@@ -725,9 +711,9 @@ class Decoder {
   ir::Directive directive() {
     ir::Directive d;
     const std::size_t start = pos_;
-    std::uint64_t v = varint_after_comments(d.comments, "a directive head") - 1;
+    std::uint64_t v = after_comments(d.comments, "a directive head", &Decoder::varint) - 1;
     d.negated = (v & spb::kDirDont) != 0;
-    describe(last_field(), fmt::format("{}, {} action(s)", d.negated ? "dont" : "do", v >> 1));
+    trace_.describe(trace_.last(), fmt::format("{}, {} action(s)", d.negated ? "dont" : "do", v >> 1));
     if ((v >> 1) == 0) bad(start, "directive", "its action list is empty");
     if ((v >> 1) > end_ - pos_) stop(diag::binary_truncated(at(start), "a directive's actions"));
     d.players = players();
@@ -739,14 +725,14 @@ class Decoder {
   ir::Transition transition() {
     ir::Transition tr;
     const std::size_t start = pos_;
-    std::uint64_t t = varint_after_comments(tr.comments, "a transition head");
+    std::uint64_t t = after_comments(tr.comments, "a transition head", &Decoder::varint);
     const auto kind = static_cast<unsigned>(t & 3u);
     const std::optional<syntax::FormId> row = syntax::form_of_tag(syntax::Kind::transition, kind);
     if (!row) bad(start, "transition head", fmt::format("kind 0 in 0x{:x}", t));
     const std::uint64_t dirs = t >> spb::kTransDirectivesShift;
-    describe(last_field(), fmt::format("{}{}{}", syntax::form(*row).head,
-                                       (t & spb::kTransHasCondition) != 0 ? ", condition" : "",
-                                       dirs != 0 ? fmt::format(", {} directive(s)", dirs - 1) : ""));
+    trace_.describe(trace_.last(), fmt::format("{}{}{}", syntax::form(*row).head,
+                                               (t & spb::kTransHasCondition) != 0 ? ", condition" : "",
+                                               dirs != 0 ? fmt::format(", {} directive(s)", dirs - 1) : ""));
     if (dirs > end_ - pos_ + 1) stop(diag::binary_truncated(at(start), "a transition's directives"));
     ir::Integer next;
     const std::size_t next_at = pos_;
@@ -786,7 +772,7 @@ class Decoder {
     for (std::size_t i = 0; i < n; ++i) {
       ir::Participation p;
       const std::size_t start = pos_;
-      std::uint64_t v = varint_after_comments(p.comments, "a participant") - 1;
+      std::uint64_t v = after_comments(p.comments, "a participant", &Decoder::varint) - 1;
       p.player = player_from(v >> 1, start, false);
       if ((v & 1) != 0) p.at = region();
       p.range = span(start);
@@ -830,7 +816,7 @@ class Decoder {
     for (std::size_t i = 0; i < n; ++i) {
       ir::Parameter p;
       const std::size_t start = pos_;
-      std::uint64_t v = varint_after_comments(p.comments, "a parameter") - 1;
+      std::uint64_t v = after_comments(p.comments, "a parameter", &Decoder::varint) - 1;
       p.type = param_type(v & 3, start);
       p.name = checked_name(string_at(v >> 2, start), start, "parameter name");
       p.range = p.name_range = span(start);
