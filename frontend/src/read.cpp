@@ -135,28 +135,26 @@ Slurped slurp(std::FILE* in, std::string& out) {
 }  // namespace
 
 std::optional<FileId> load_file(const std::string& path, SourceManager& sources, DiagnosticEngine& diagnostics) {
+  const std::string shown = path == "-" ? "<stdin>" : path;
+  auto cannot_read = [&](const char* why) {
+    diagnostics.report(diag::cannot_read(Location{}, shown, why));
+    return std::nullopt;
+  };
   std::string text;
   Slurped slurped = Slurped::all;
   if (path == "-") {
     slurped = slurp(stdin, text);
-    if (slurped == Slurped::read_error) {
-      diagnostics.report(diag::cannot_read(Location{}, "<stdin>", std::strerror(errno)));
-      return std::nullopt;
-    }
+    if (slurped == Slurped::read_error) return cannot_read(std::strerror(errno));
   } else {
     // O_NONBLOCK: a plain open of a FIFO waits for a writer, forever if none
     // comes. Reads block again once the file is open (see below).
     int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) {
-      diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(errno)));
-      return std::nullopt;
-    }
+    if (fd < 0) return cannot_read(std::strerror(errno));
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(::fdopen(fd, "rb"), &std::fclose);
     if (!in) {
       int error = errno;
       ::close(fd);
-      diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(error)));
-      return std::nullopt;
+      return cannot_read(std::strerror(error));
     }
     // Refuse an oversized regular file before reading a byte of it.
     struct stat info {};
@@ -171,10 +169,7 @@ std::optional<FileId> load_file(const std::string& path, SourceManager& sources,
       // playbook would pass for a clean one.
       char first = 0;
       ssize_t n = ::read(fd, &first, 1);
-      if (n == 0) {
-        diagnostics.report(diag::cannot_read(Location{}, path, "it is a FIFO that no process is writing to"));
-        return std::nullopt;
-      }
+      if (n == 0) return cannot_read("it is a FIFO that no process is writing to");
       if (n == 1) text.push_back(first);
     }
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
@@ -185,17 +180,14 @@ std::optional<FileId> load_file(const std::string& path, SourceManager& sources,
       text.resize(std::fread(text.data(), 1, text.size(), in.get()));
     }
     slurped = slurp(in.get(), text);
-    if (slurped == Slurped::read_error) {
-      // EISDIR arrives here: fopen succeeds on a directory, fread fails.
-      diagnostics.report(diag::cannot_read(Location{}, path, std::strerror(errno)));
-      return std::nullopt;
-    }
+    // EISDIR arrives here: fopen succeeds on a directory, fread fails.
+    if (slurped == Slurped::read_error) return cannot_read(std::strerror(errno));
   }
   if (slurped == Slurped::too_large) {
-    diagnostics.report(diag::file_too_large(Location{}, path == "-" ? "<stdin>" : path, kMaxFileSize));
+    diagnostics.report(diag::file_too_large(Location{}, shown, kMaxFileSize));
     return std::nullopt;
   }
-  return sources.add(path == "-" ? "<stdin>" : path, std::move(text));
+  return sources.add(shown, std::move(text));
 }
 
 std::optional<ir::Playbook> read_file(const std::string& path, SourceManager& sources,
