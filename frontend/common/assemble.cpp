@@ -60,38 +60,29 @@ ActionValue players_action(std::string_view h, ir::PlayerList players) {
   return ir::ActTackle{std::move(players)};
 }
 
+namespace {
+// An action of `Node` aimed at the region, else at the other target.
+template <typename Node, typename Other>
+std::optional<Node> aimed(std::optional<ir::Region>& r, std::optional<Other>& other) {
+  if (!r && !other) return std::nullopt;
+  Node node;
+  if (r) {
+    node.target = std::move(*r);
+  } else {
+    node.target = std::move(*other);
+  }
+  return node;
+}
+}  // namespace
+
 std::optional<ActionValue> targeted_action(std::string_view h, std::optional<ir::Region> r,
                                            std::optional<ir::PlayerList> players, std::optional<ir::Object> object,
                                            std::optional<ir::KickType> type) {
-  if (h == "attentionTo") {
-    ir::ActAttentionTo att;
-    if (r) {
-      att.target = std::move(*r);
-    } else if (object) {
-      att.target = std::move(*object);
-    } else {
-      return std::nullopt;
-    }
-    return att;
-  }
-  if (!r && !players) return std::nullopt;
-  if (h == "bto") {
-    ir::ActBto bto;
-    if (r) {
-      bto.target = std::move(*r);
-    } else {
-      bto.target = std::move(*players);
-    }
-    bto.type = type;
-    return bto;
-  }
-  ir::ActMarkLine markl;
-  if (r) {
-    markl.target = std::move(*r);
-  } else {
-    markl.target = std::move(*players);
-  }
-  return markl;
+  if (h == "attentionTo") return aimed<ir::ActAttentionTo>(r, object);
+  if (h == "markl") return aimed<ir::ActMarkLine>(r, players);
+  auto bto = aimed<ir::ActBto>(r, players);
+  if (bto) bto->type = type;
+  return bto;
 }
 
 bool is_constant_condition(std::string_view h) { return h == "true" || h == "false"; }
