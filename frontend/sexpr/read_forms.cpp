@@ -154,11 +154,8 @@ std::optional<ir::Integer> Cursor::Keywords::player_number() {
 
 std::optional<ir::PlayerList> Parser::player_list(What key, bool in_players_list) {
   ir::PlayerList list;
-  bool ok = list_of(Items::player, key, false, list.bare_single, list.range, [&] {
-    auto p = player_ref(in_players_list);
-    if (p) list.items.push_back(std::move(*p));
-    return p.has_value();
-  });
+  auto append = forms::append_read(list.items, [in_players_list](Parser& p) { return p.player_ref(in_players_list); });
+  bool ok = list_of(Items::player, key, false, list.bare_single, list.range, [&] { return append(*this); });
   if (!ok && list.items.empty()) return std::nullopt;
   return list;
 }

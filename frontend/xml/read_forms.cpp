@@ -139,11 +139,8 @@ std::optional<ir::PlayerRef> Reader::player_ref(const XMLElement* e, bool declar
 std::optional<ir::PlayerList> Reader::player_list(const XMLElement* holder, bool declaring) {
   ir::PlayerList players;
   players.range = range(holder);
-  bool ok = list(holder, false, [&](const XMLElement* item) {
-    auto p = player_ref(item, declaring);
-    if (p) players.items.push_back(std::move(*p));
-    return p.has_value();
-  });
+  bool ok = list(holder, false,
+                 forms::append_read(players.items, [&](const XMLElement* item) { return player_ref(item, declaring); }));
   if (!ok && players.items.empty()) return std::nullopt;
   return players;
 }
