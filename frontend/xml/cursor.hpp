@@ -148,10 +148,7 @@ class Cursor::Keywords {
   template <typename F>
   bool list(Kind, bool allow_empty, bool& /*bare_single*/, SourceRange& range, F item) {
     range = r_.range(args_.element());
-    return r_.list(args_.element(), allow_empty, [&](const XMLElement* e) {
-      Cursor sub(r_, e);
-      return item(sub);
-    });
+    return each(allow_empty, item);
   }
   std::optional<std::string> name_value(std::string_view what) { return r_.name_value(e_, args_.attribute(), what); }
   SourceRange value_range() const { return r_.loc_value(e_, args_.attribute()).range; }
@@ -159,10 +156,7 @@ class Cursor::Keywords {
   // where the element stands.
   template <typename F>
   std::optional<Location> point_list(std::size_t /*want*/, F item) {
-    r_.list(args_.element(), true, [&](const XMLElement* p) {
-      Cursor sub(r_, p);
-      return item(sub);
-    });
+    each(true, item);
     return r_.loc(args_.element());
   }
   std::optional<ir::Integer> player_number() {
@@ -185,10 +179,7 @@ class Cursor::Keywords {
   // `<steps>`: calls item(Cursor&) for each step.
   template <typename F>
   void steps(F item) {
-    r_.list(args_.element(), false, [&](const XMLElement* e) {
-      Cursor sub(r_, e);
-      return item(sub);
-    });
+    each(false, item);
   }
 
   // The current key in a message: "`id`"; key_what() spells it out only
@@ -197,6 +188,14 @@ class Cursor::Keywords {
   lexical::What key_what() const { return {keys_[key_].name, lexical::What::Style::code}; }
 
  private:
+  // The key's element as a list: item(Cursor&) for each element inside.
+  template <typename F>
+  bool each(bool allow_empty, F& item) {
+    return r_.list(args_.element(), allow_empty, [&](const XMLElement* e) {
+      Cursor sub(r_, e);
+      return item(sub);
+    });
+  }
 
   Reader& r_;
   const XMLElement* e_;
