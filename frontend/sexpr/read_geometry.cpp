@@ -21,9 +21,7 @@ std::optional<ir::ParamRef> param_form(Parser& p, ir::ParamType type) {
   if (!name) return std::nullopt;
   return ir::ParamRef{*name, type, range};
 }
-}  // namespace
 
-namespace {
 // A number (read by `read_number`), a bare parameter name or `(HEAD :name N)`;
 // `expected` names them all when none is there.
 template <typename Value, typename ReadNumber, typename Expected>

@@ -77,9 +77,7 @@ std::optional<Value> number_or_name(Reader& r, const XMLElement* e, const XMLAtt
   SourceRange at = n->range;
   return Value{*n, at};
 }
-}  // namespace
 
-namespace {
 // The keyword's attribute (a number or a bare name) or its element holding
 // `<HEAD name=.../>`.
 template <typename Value, typename ReadNumber>
