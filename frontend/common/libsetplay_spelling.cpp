@@ -14,6 +14,7 @@ bool is_word(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.' || c == '+';
 }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
 class Scan {
  public:
@@ -122,12 +123,7 @@ class Scan {
       note(Kind::plus_sign, r.begin, r.end, key);
       spelt.remove_prefix(1);
     }
-    for (char c : spelt) {
-      if (std::isdigit(static_cast<unsigned char>(c)) == 0) {
-        note(Kind::unsigned_spelling, r.begin, r.end, key);
-        return;
-      }
-    }
+    if (!std::all_of(spelt.begin(), spelt.end(), is_digit)) note(Kind::unsigned_spelling, r.begin, r.end, key);
   }
 
   // `(player :team T :number N)`: N is an unsigned integer to the library
@@ -137,9 +133,7 @@ class Scan {
     std::size_t e = i;
     while (e < end_ && is_word(text_[e])) ++e;
     if (e - i < 2 || (text_[i] != '+' && text_[i] != '-')) return;
-    if (!std::all_of(text_.begin() + i + 1, text_.begin() + e, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; })) {
-      return;  // not a number: the reader reported it
-    }
+    if (!std::all_of(text_.begin() + i + 1, text_.begin() + e, is_digit)) return;  // not a number: the reader reported it
     note(text_[i] == '+' ? Kind::plus_sign : Kind::unsigned_spelling, i, e, ":number");
   }
 
