@@ -1,5 +1,7 @@
 #include "xml_text.hpp"
 
+#include <charconv>
+
 namespace setplay::xml {
 
 bool is_xml_char(std::uint32_t code) {
@@ -24,6 +26,12 @@ std::string shorten(std::string_view text) {
 
 namespace {
 bool digit(char c) { return c >= '0' && c <= '9'; }
+
+// `two` is two hex digits: their byte.
+bool hex_byte(std::string_view two, unsigned char& out) {
+  auto [end, ec] = std::from_chars(two.data(), two.data() + two.size(), out, 16);
+  return ec == std::errc{} && end == two.data() + two.size();
+}
 }  // namespace
 
 bool looks_numeric(std::string_view s) {
@@ -35,27 +43,16 @@ std::vector<std::string> decode_comment(std::string_view text) {
   if (!text.empty() && text.back() == ' ') text.remove_suffix(1);
   std::string body;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    if (c == '\\' && i + 1 < text.size()) {
-      char next = text[i + 1];
-      auto hex = [](char h) -> int {
-        if (h >= '0' && h <= '9') return h - '0';
-        if (h >= 'a' && h <= 'f') return h - 'a' + 10;
-        if (h >= 'A' && h <= 'F') return h - 'A' + 10;
-        return -1;
-      };
-      if (next == '\\' || next == '-') {
-        body += next;
-        ++i;
-        continue;
-      }
-      if (next == 'x' && i + 3 < text.size() && hex(text[i + 2]) >= 0 && hex(text[i + 3]) >= 0) {
-        body += static_cast<char>(hex(text[i + 2]) * 16 + hex(text[i + 3]));
-        i += 3;
-        continue;
-      }
+    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+    unsigned char byte = 0;
+    if (text[i] == '\\' && (next == '\\' || next == '-')) {
+      body += text[++i];
+    } else if (text[i] == '\\' && next == 'x' && i + 3 < text.size() && hex_byte(text.substr(i + 2, 2), byte)) {
+      body += static_cast<char>(byte);
+      i += 3;
+    } else {
+      body += text[i];  // any other backslash is itself
     }
-    body += c;  // any other backslash is itself
   }
   std::vector<std::string> lines;
   std::size_t begin = 0;
