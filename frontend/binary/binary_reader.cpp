@@ -8,7 +8,6 @@
 // (frontend/common/value_limits.hpp: ranges, non-negative times, finite
 // numbers, non-empty lists, operands of `seq`, `and`, `or`), so that every
 // playbook it accepts has a text that reads back to the same IR.
-#include "binary_reader.hpp"
 #include "trace.hpp"
 
 #include <algorithm>
@@ -861,11 +860,6 @@ class Decoder {
 
 }  // namespace
 
-ir::Playbook decode(std::string_view bytes, FileId file, DiagnosticEngine& diagnostics,
-                    std::vector<BinaryField>* trace) {
-  return Decoder(bytes, file, diagnostics, trace).run();
-}
-
 }  // namespace setplay::binary
 
 namespace setplay {
@@ -875,7 +869,7 @@ bool is_binary_playbook(std::string_view bytes) {
 }
 
 ir::Playbook read_binary(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics) {
-  return binary::decode(sources.file(file).text(), file, diagnostics);
+  return binary::Decoder(sources.file(file).text(), file, diagnostics, nullptr).run();
 }
 
 ir::Comments read_binary_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
@@ -885,7 +879,7 @@ ir::Comments read_binary_each(const SourceManager& sources, FileId file, Diagnos
 
 std::vector<BinaryField> annotate_binary(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics) {
   std::vector<BinaryField> fields;
-  binary::decode(sources.file(file).text(), file, diagnostics, &fields);
+  binary::Decoder(sources.file(file).text(), file, diagnostics, &fields).run();
   return fields;
 }
 
