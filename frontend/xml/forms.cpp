@@ -11,8 +11,6 @@ namespace {
 constexpr syntax::Syntax kXml = syntax::Syntax::xml;
 using syntax::noun;
 
-std::span<const std::string_view> names(Kind kind) { return syntax::heads(kind, kXml); }
-
 std::string with_article(std::string_view noun_text) {
   bool vowel = std::string_view("aeiou").find(noun_text.front()) != std::string_view::npos;
   return fmt::format("{} {}", vowel ? "an" : "a", noun_text);
@@ -46,8 +44,7 @@ void Reader::reject(const XMLElement* e, Kind kind) {
     return;
   }
   auto d = diag::unknown_form(loc_tag_name(e), noun(kind), fmt::format("<{}>", name));
-  auto candidates = names(kind);
-  if (auto near = nearest(name, candidates)) {
+  if (auto near = nearest(name, syntax::heads(kind, kXml))) {
     d.message += fmt::format("; did you mean `<{}>`?", *near);
     fix_tag_name(d, e, *near);
   }
