@@ -9,19 +9,7 @@
 
 namespace setplay::sexpr {
 
-// `(decimal :name N)` and its siblings, at the `(`.
 namespace {
-std::optional<ir::ParamRef> param_form(Parser& p, ir::ParamType type) {
-  auto form = p.open(Items::none, keys_of(FormId::reg_named));
-  if (!form) return std::nullopt;
-  KeywordArgs args(p, *form, keys_of(FormId::reg_named));
-  std::optional<std::string> name;
-  while (args.next()) name = p.name_value("a parameter name");
-  SourceRange range = form->range(args.finish());
-  if (!name) return std::nullopt;
-  return ir::ParamRef{*name, type, range};
-}
-
 // A number (read by `read_number`), a bare parameter name or `(HEAD :name N)`;
 // `expected` names them all when none is there.
 template <typename Value, typename ReadNumber, typename Expected>
@@ -39,7 +27,7 @@ std::optional<Value> number_or_param(Parser& p, ir::ParamType type, std::string_
     return Value{std::move(ref), start};
   }
   if (p.kind() == TokenKind::lparen && p.peek_head() == head) {
-    auto ref = param_form(p, type);
+    auto ref = Cursor(p).param_form(type);
     if (!ref) return std::nullopt;
     SourceRange range = ref->range;
     return Value{std::move(*ref), range};
@@ -78,7 +66,14 @@ bool Cursor::bare_param(std::optional<ir::ParamRef>& out) {
   return true;
 }
 
-std::optional<ir::ParamRef> Cursor::param_form(ir::ParamType type) { return sexpr::param_form(p_, type); }
+// `(decimal :name N)` and its siblings, at the `(`: a form of the one key `:name`.
+std::optional<ir::ParamRef> Cursor::param_form(ir::ParamType type) {
+  SourceRange range;
+  auto name = forms::read_single(*this, FormId::reg_named, range,
+                                 [](auto& args) { return args.name_value("a parameter name"); });
+  if (!name) return std::nullopt;
+  return ir::ParamRef{*name, type, range};
+}
 
 // (pt ball) | (pt :x D :y D) | (pt :player REF)
 std::optional<ir::Point> Cursor::pt() {
