@@ -124,7 +124,7 @@ class Cursor::Keywords {
   Location key_loc(std::size_t index) const { return args_.key_location(index); }
 
   // The value of the current key.
-  std::optional<ir::Region> region() { return r_.region_in(args_.element()); }
+  std::optional<ir::Region> region() { return r_.one_form(args_.element(), &Reader::region); }
   std::optional<ir::PlayerList> player_list(bool declaring = false) {
     return r_.player_list(args_.element(), declaring);
   }
@@ -133,8 +133,8 @@ class Cursor::Keywords {
   }
   std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), key_what()); }
   std::optional<ir::Object> object() { return r_.one_form(args_.element(), &Reader::object); }
-  std::optional<ir::Point> point() { return r_.point_in(args_.element()); }
-  std::optional<ir::Condition> condition() { return r_.condition_in(args_.element()); }
+  std::optional<ir::Point> point() { return r_.one_form(args_.element(), &Reader::point); }
+  std::optional<ir::Condition> condition() { return r_.one_form(args_.element(), &Reader::condition); }
   std::optional<ir::PlayerRef> player() {
     return r_.one_form(args_.element(), [](Reader& r, const XMLElement* v) { return r.player_ref(v); });
   }

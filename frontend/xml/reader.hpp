@@ -86,9 +86,6 @@ class Reader {
   template <typename F>
   bool list(const XMLElement* holder, bool allow_empty, F item);
   std::optional<ir::PlayerList> player_list(const XMLElement* holder, bool declaring = false);
-  std::optional<ir::Region> region_in(const XMLElement* holder) { return one_form(holder, &Reader::region); }
-  std::optional<ir::Point> point_in(const XMLElement* holder) { return one_form(holder, &Reader::point); }
-  std::optional<ir::Condition> condition_in(const XMLElement* holder) { return one_form(holder, &Reader::condition); }
 
   // Forms with positional children only (`and`, `seq`, `at`, `sum`) take no
   // attributes: each is reported.
