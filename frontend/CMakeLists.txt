@@ -3,7 +3,6 @@
 find_package(tinyxml2 9 REQUIRED GLOBAL)
 add_library(setplay_frontend
   src/read.cpp
-  common/assemble.cpp
   common/lexical.cpp
   common/number_value.cpp
   common/libsetplay_spelling.cpp

@@ -7,10 +7,11 @@
 #include <utility>
 #include <vector>
 
-#include "../common/assemble.hpp"
 #include "cursor.hpp"
 
 namespace setplay::forms {
+
+using ConditionValue = decltype(ir::Condition::value);
 
 template <typename C>
 std::optional<ir::Condition> read_condition(C& c) {
@@ -20,14 +21,14 @@ std::optional<ir::Condition> read_condition(C& c) {
   if (!head) return std::nullopt;
   const std::string_view h = *head;
 
-  if (assemble::is_constant_condition(h)) {
+  if (h == "true" || h == "false") {
     auto range = c.no_arguments();
     if (!range) return std::nullopt;
     cond.range = *range;
-    cond.value = assemble::constant_condition(h);
+    cond.value = h == "true" ? ConditionValue{ir::CondTrue{}} : ConditionValue{ir::CondFalse{}};
     return cond;
   }
-  if (assemble::is_logical_condition(h)) {
+  if (h == "and" || h == "or" || h == "not") {
     std::vector<ir::Condition> operands;
     bool ok = true;
     std::size_t count = 0;
@@ -44,7 +45,13 @@ std::optional<ir::Condition> read_condition(C& c) {
       return std::nullopt;
     }
     if (!ok) return std::nullopt;
-    cond.value = assemble::logical_condition(h, std::move(operands));
+    if (h == "not") {
+      cond.value = ir::CondNot{std::move(operands.front())};
+    } else if (h == "and") {
+      cond.value = ir::CondAnd{std::move(operands)};
+    } else {
+      cond.value = ir::CondOr{std::move(operands)};
+    }
     return cond;
   }
   if (h == "playm") {
@@ -53,10 +60,15 @@ std::optional<ir::Condition> read_condition(C& c) {
     cond.value = std::move(*mode);
     return cond;
   }
-  if (assemble::is_comparison_condition(h)) {
+  if (h == "time" || h == "our_goals" || h == "opp_goals" || h == "goal_diff") {
     auto cmp = c.comparison(h, cond.range);
     if (!cmp) return std::nullopt;
-    cond.value = assemble::comparison_condition(h, *cmp);
+    cond.value = [&]() -> ConditionValue {
+      if (h == "time") return ir::CondTime{*cmp};
+      if (h == "our_goals") return ir::CondOurGoals{*cmp};
+      if (h == "opp_goals") return ir::CondOppGoals{*cmp};
+      return ir::CondGoalDiff{*cmp};
+    }();
     return cond;
   }
   if (h == "bpos") {
@@ -93,10 +105,14 @@ std::optional<ir::Condition> read_condition(C& c) {
     cond.value = std::move(ppos);
     return cond;
   }
-  if (assemble::is_players_condition(h)) {
+  if (h == "bowner" || h == "canShoot" || h == "nearOffsideLine") {
     auto players = read_single(c, FormId::bowner, cond.range, [](auto& args) { return args.player_list(); });
     if (!players) return std::nullopt;
-    cond.value = assemble::players_condition(h, std::move(*players));
+    cond.value = [&]() -> ConditionValue {
+      if (h == "bowner") return ir::CondBallOwner{std::move(*players)};
+      if (h == "canShoot") return ir::CondCanShoot{std::move(*players)};
+      return ir::CondNearOffsideLine{std::move(*players)};
+    }();
     return cond;
   }
   // canPassPl / canPassReg
