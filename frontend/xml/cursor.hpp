@@ -75,7 +75,7 @@ class Cursor {
   // Spelling notes are the s-expression writer's; XML keeps none.
   struct NoSpelling {};
   static NoSpelling spelling_scope(std::vector<ir::SpellingNote>&) { return {}; }
-  std::optional<ir::Action> action() { return r_.action(e_); }
+  std::optional<ir::Action> action();  // read_forms.cpp
   std::optional<ir::Participation> participation() { return r_.participation(e_); }
   // XML has no bare players; the comments before the element go to the
   // enclosing node, a player reference being no commentable node.

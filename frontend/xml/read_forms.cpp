@@ -70,10 +70,7 @@ std::optional<ir::Participation> Reader::participation(const XMLElement* e) {
   return part;
 }
 
-std::optional<ir::Action> Reader::action(const XMLElement* e) {
-  Cursor c(*this, e);
-  return forms::read_action(c);
-}
+std::optional<ir::Action> Cursor::action() { return forms::read_action(*this); }
 
 std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
   Cursor c(*this, e);

@@ -62,7 +62,6 @@ class Reader {
   // --- forms: each reads one construct from its element ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
   std::optional<ir::Participation> participation(const XMLElement* e);
-  std::optional<ir::Action> action(const XMLElement* e);
   std::optional<ir::Condition> condition(const XMLElement* e);
   std::optional<ir::PlayerRef> player_ref(const XMLElement* e, bool declaring = false);
   std::optional<ir::Point> point(const XMLElement* e);
