@@ -7,6 +7,8 @@
 #include <string>
 
 #include "../common/value_limits.hpp"
+#include "../forms/read_conditions.hpp"
+#include "../forms/read_geometry.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -124,7 +126,7 @@ class Cursor::Keywords {
   Location key_loc(std::size_t index) const { return args_.key_location(index); }
 
   // The value of the current key.
-  std::optional<ir::Region> region() { return r_.one_form(args_.element(), &Reader::region); }
+  std::optional<ir::Region> region() { return one(forms::read_region<Cursor>); }
   std::optional<ir::PlayerList> player_list(bool declaring = false) {
     return r_.player_list(args_.element(), declaring);
   }
@@ -133,8 +135,8 @@ class Cursor::Keywords {
   }
   std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), key_what()); }
   std::optional<ir::Object> object() { return r_.one_form(args_.element(), &Reader::object); }
-  std::optional<ir::Point> point() { return r_.one_form(args_.element(), &Reader::point); }
-  std::optional<ir::Condition> condition() { return r_.one_form(args_.element(), &Reader::condition); }
+  std::optional<ir::Point> point() { return one(forms::read_point<Cursor>); }
+  std::optional<ir::Condition> condition() { return one(forms::read_condition<Cursor>); }
   std::optional<ir::PlayerRef> player() {
     return r_.one_form(args_.element(), [](Reader& r, const XMLElement* v) { return r.player_ref(v); });
   }
@@ -188,6 +190,14 @@ class Cursor::Keywords {
   lexical::What key_what() const { return {keys_[key_].name, lexical::What::Style::code}; }
 
  private:
+  // The one form in the key's element, read by a construct reader (forms::read_point...).
+  template <typename T>
+  std::optional<T> one(std::optional<T> (*read)(Cursor&)) {
+    return r_.one_form(args_.element(), [read](Reader& r, const XMLElement* e) {
+      Cursor c(r, e);
+      return read(c);
+    });
+  }
   // The key's element as a list: item(Cursor&) for each element inside.
   template <typename F>
   bool each(bool allow_empty, F& item) {

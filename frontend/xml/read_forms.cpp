@@ -72,11 +72,6 @@ std::optional<ir::Participation> Reader::participation(const XMLElement* e) {
 
 std::optional<ir::Action> Cursor::action() { return forms::read_action(*this); }
 
-std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
-  Cursor c(*this, e);
-  return forms::read_condition(c);
-}
-
 std::string Cursor::word_fix(std::string_view word) {
   std::string out;
   for (char c : word) {

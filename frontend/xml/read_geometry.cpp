@@ -6,16 +6,6 @@
 
 namespace setplay::xml {
 
-std::optional<ir::Point> Reader::point(const XMLElement* e) {
-  Cursor c(*this, e);
-  return forms::read_point(c);
-}
-
-std::optional<ir::Region> Reader::region(const XMLElement* e) {
-  Cursor c(*this, e);
-  return forms::read_region(c);
-}
-
 // <pt x y/> | <pt><ball/></pt> | <pt><player>REF</player></pt>
 std::optional<ir::Point> Reader::pt(const XMLElement* e) {
   SourceRange at = range(e);

@@ -62,10 +62,7 @@ class Reader {
   // --- forms: each reads one construct from its element ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
   std::optional<ir::Participation> participation(const XMLElement* e);
-  std::optional<ir::Condition> condition(const XMLElement* e);
   std::optional<ir::PlayerRef> player_ref(const XMLElement* e, bool declaring = false);
-  std::optional<ir::Point> point(const XMLElement* e);
-  std::optional<ir::Region> region(const XMLElement* e);
   std::optional<ir::Object> object(const XMLElement* e);
   // `<pt>`, spelled apart from `(pt ...)` (the other points are read by
   // forms/read_geometry.hpp).
