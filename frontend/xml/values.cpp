@@ -64,27 +64,22 @@ std::optional<ir::ParamRef> Reader::param_form(const XMLElement* e, ir::ParamTyp
 }
 
 namespace {
-// An attribute holding a number or a bare parameter name.
-template <typename Value, typename NumberRead>
-std::optional<Value> number_or_name(Reader& r, const XMLElement* e, const XMLAttribute* a, NumberRead read_number) {
-  std::string_view text = trim_xml_space(a->Value());
-  if (is_setplay_name(text)) {
-    SourceRange at = r.loc_value(e, a).range;
-    return Value{ir::ParamRef{std::string(text), std::nullopt, at}, at};
-  }
-  auto n = read_number();
-  if (!n) return std::nullopt;
-  SourceRange at = n->range;
-  return Value{*n, at};
-}
-
 // The keyword's attribute (a number or a bare name) or its element holding
 // `<HEAD name=.../>`.
 template <typename Value, typename ReadNumber>
 std::optional<Value> number_or_param(Reader& r, const XMLElement* e, const XMLAttribute* a, const XMLElement* holder,
                                      ir::ParamType type, std::string_view head, std::string_view article,
                                      const lexical::What& what, ReadNumber read_number) {
-  if (a != nullptr) return number_or_name<Value>(r, e, a, read_number);
+  if (a != nullptr) {
+    std::string_view text = trim_xml_space(a->Value());
+    if (is_setplay_name(text)) {
+      SourceRange at = r.loc_value(e, a).range;
+      return Value{ir::ParamRef{std::string(text), std::nullopt, at}, at};
+    }
+    auto n = read_number();
+    if (!n) return std::nullopt;
+    return Value{*n, n->range};
+  }
   std::optional<Value> out;
   r.one(holder, [&](const XMLElement* v) {
     if (std::string_view(v->Name()) != head) {
