@@ -99,10 +99,8 @@ std::optional<ir::Comparison> Cursor::comparison(std::string_view head, SourceRa
       cmp.op = *op;
       auto value = p_.integer(What(head, What::Style::value_of), limits::comparison_minimum(head),
                               limits::kMaxCount);
-      if (value) {
-        cmp.value = *value;
-        ok = true;
-      }
+      ok = value.has_value();
+      if (value) cmp.value = *value;
     } else if (op) {
       p_.report(diag::wrong_arity(p_.loc(form->head_range), head, "an operator and an integer", 1));
     }
