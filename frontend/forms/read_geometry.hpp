@@ -16,6 +16,14 @@ namespace setplay::forms {
 template <typename C>
 std::optional<ir::Point> read_point(C& c);
 
+// `part` (a parameter, or a point where a region stands) as a `Node` of its range.
+template <typename Node, typename Part>
+std::optional<Node> holding(std::optional<Part> part) {
+  if (!part) return std::nullopt;
+  SourceRange range = part->range;
+  return Node{std::move(*part), range};
+}
+
 // `(+ P P)` / `<sum>`: two points.
 template <typename C>
 std::optional<ir::Point> read_point_sum(C& c) {
@@ -59,16 +67,14 @@ std::optional<ir::Point> finish_pt(C& c, const bool (&seen)[3], Location conflic
 template <typename C>
 std::optional<ir::Point> read_point(C& c) {
   std::optional<ir::ParamRef> bare;
-  if (c.bare_param(bare)) return bare ? std::optional<ir::Point>(ir::Point{*bare, bare->range}) : std::nullopt;
+  if (c.bare_param(bare)) return holding<ir::Point>(std::move(bare));
   auto head = c.head(Kind::point);
   if (!head) return std::nullopt;
   const std::string_view h = *head;
   if (h == "param" || h == "ptVar") {
     auto ref = c.param_form(ir::ParamType::point);
-    if (!ref) return std::nullopt;
-    if (h == "param") ref->written_type.reset();  // a bare name in the s-expression syntax
-    SourceRange range = ref->range;
-    return ir::Point{std::move(*ref), range};
+    if (ref && h == "param") ref->written_type.reset();  // a bare name in the s-expression syntax
+    return holding<ir::Point>(std::move(ref));
   }
   if (h == "+" || h == "sum") return read_point_sum(c);
   if (h == "ptRel") {
@@ -91,24 +97,17 @@ std::optional<ir::Point> read_point(C& c) {
 template <typename C>
 std::optional<ir::Region> read_region(C& c) {
   std::optional<ir::ParamRef> bare;
-  if (c.bare_param(bare)) return bare ? std::optional<ir::Region>(ir::Region{*bare, bare->range}) : std::nullopt;
+  if (c.bare_param(bare)) return holding<ir::Region>(std::move(bare));
   auto head = c.head(Kind::region);
   if (!head) return std::nullopt;
   const std::string_view h = *head;
   if (h == "param" || h == "regVar") {
     // A bare name where a region is expected is a region parameter.
     auto ref = c.param_form(ir::ParamType::region);
-    if (!ref) return std::nullopt;
-    if (h == "param") ref->written_type.reset();
-    SourceRange range = ref->range;
-    return ir::Region{std::move(*ref), range};
+    if (ref && h == "param") ref->written_type.reset();
+    return holding<ir::Region>(std::move(ref));
   }
-  if (c.fits(Kind::point, h)) {
-    auto p = read_point(c);
-    if (!p) return std::nullopt;
-    SourceRange range = p->range;
-    return ir::Region{std::move(*p), range};
-  }
+  if (c.fits(Kind::point, h)) return holding<ir::Region>(read_point(c));
   if (h == "regNamed") {
     SourceRange name_range, range;
     auto name = read_single(c, FormId::reg_named, range, [&](auto& args) {
