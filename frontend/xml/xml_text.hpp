@@ -15,7 +15,6 @@
 namespace setplay::xml {
 
 using Utf8 = Utf8Char;  // one decoder for every reader: setplay/diagnostics/utf8.hpp
-using setplay::decode_utf8;
 
 // XML 1.0's Char production.
 bool is_xml_char(std::uint32_t code);
