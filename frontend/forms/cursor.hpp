@@ -60,6 +60,16 @@ namespace setplay::forms {
 using syntax::FormId;
 using syntax::Kind;
 
+// The one of the `N` values of `Enum` that ir::name spells `text` (a team, a
+// parameter type): the IR's spelling, read back.
+template <typename Enum, std::size_t N>
+std::optional<Enum> named(std::string_view text) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (ir::name(static_cast<Enum>(i)) == text) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
+}
+
 // A word of a closed set (a play mode, a comparison operator): its value, or
 // nothing after reporting `unknown` with the nearest spelling as a fix.
 template <typename C, typename Parse, typename Suggest, typename Unknown>

@@ -10,13 +10,6 @@
 
 namespace setplay::forms {
 
-inline std::optional<ir::Team> parse_team(std::string_view text) {
-  if (text == "our") return ir::Team::our;
-  if (text == "opp") return ir::Team::opp;
-  if (text == "any") return ir::Team::any;
-  return std::nullopt;
-}
-
 // `declaring`: inside a setplay's list of players.
 template <typename C>
 std::optional<ir::PlayerRef> read_player_ref(C& c, bool declaring) {
@@ -38,7 +31,7 @@ std::optional<ir::PlayerRef> read_player_ref(C& c, bool declaring) {
   while (auto key = args.next()) {
     if (*key == 0) {
       team = args.word(
-          parse_team, [](Location at, std::string_view t) { return diag::unknown_team(at, t); },
+          named<ir::Team, 3>, [](Location at, std::string_view t) { return diag::unknown_team(at, t); },
           "a team (`our`, `opp` or `any`)");
       ok = ok && team.has_value();
     } else {

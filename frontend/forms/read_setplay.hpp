@@ -10,14 +10,6 @@
 
 namespace setplay::forms {
 
-inline std::optional<ir::ParamType> param_type(std::string_view head) {
-  if (head == "integer") return ir::ParamType::integer;
-  if (head == "decimal") return ir::ParamType::decimal;
-  if (head == "ptVar") return ir::ParamType::point;
-  if (head == "regVar") return ir::ParamType::region;
-  return std::nullopt;
-}
-
 inline std::optional<bool> parse_boolean(std::string_view text) {
   if (text == "true") return true;
   if (text == "false") return false;
@@ -30,7 +22,7 @@ std::optional<ir::Parameter> read_parameter(C& c) {
   auto sink = c.attach(param.comments);
   auto head = c.head(Kind::parameter);
   if (!head) return std::nullopt;
-  param.type = *param_type(*head);
+  param.type = *named<ir::ParamType, 4>(*head);  // the head is a parameter form
   auto name = read_single(c, FormId::param_integer, param.range, [&](auto& args) {
     param.name_range = args.value_range();
     return args.name_value("a parameter name");
