@@ -804,8 +804,7 @@ class Decoder {
     if ((flags & spb::kSpId) != 0) sp.id = ir::Integer{id("a setplay id"), span(id_at)};
     if ((flags & spb::kSpInvertible) != 0) sp.invertible = (flags & spb::kSpInvertibleTrue) != 0;
     if ((flags & spb::kSpVersion) != 0) {
-      sp.version = text("a version", "version", [](std::string_view v) { return lexical::is_version_token(v); },
-                        "a token without blanks or parentheses");
+      sp.version = text("a version", "version", lexical::is_version_token, "a token without blanks or parentheses");
     }
     if ((flags & spb::kSpFreeText) != 0) {
       sp.comment = ir::FreeText{
