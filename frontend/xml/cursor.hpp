@@ -9,6 +9,7 @@
 #include "../common/value_limits.hpp"
 #include "../forms/read_conditions.hpp"
 #include "../forms/read_geometry.hpp"
+#include "../forms/read_players.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -126,7 +127,7 @@ class Cursor::Keywords {
   Location key_loc(std::size_t index) const { return args_.key_location(index); }
 
   // The value of the current key.
-  std::optional<ir::Region> region() { return one(forms::read_region<Cursor>); }
+  std::optional<ir::Region> region() { return one(&forms::read_region<Cursor>); }
   std::optional<ir::PlayerList> player_list(bool declaring = false) {
     return r_.player_list(args_.element(), declaring);
   }
@@ -135,11 +136,9 @@ class Cursor::Keywords {
   }
   std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), key_what()); }
   std::optional<ir::Object> object() { return r_.one_form(args_.element(), &Reader::object); }
-  std::optional<ir::Point> point() { return one(forms::read_point<Cursor>); }
-  std::optional<ir::Condition> condition() { return one(forms::read_condition<Cursor>); }
-  std::optional<ir::PlayerRef> player() {
-    return r_.one_form(args_.element(), [](Reader& r, const XMLElement* v) { return r.player_ref(v); });
-  }
+  std::optional<ir::Point> point() { return one(&forms::read_point<Cursor>); }
+  std::optional<ir::Condition> condition() { return one(&forms::read_condition<Cursor>); }
+  std::optional<ir::PlayerRef> player() { return one([](Cursor& c) { return forms::read_player_ref(c, false); }); }
   std::optional<ir::Number> number(bool non_negative) {
     return r_.number(e_, args_.attribute(), key_what(), non_negative);
   }
@@ -191,8 +190,8 @@ class Cursor::Keywords {
 
  private:
   // The one form in the key's element, read by a construct reader (forms::read_point...).
-  template <typename T>
-  std::optional<T> one(std::optional<T> (*read)(Cursor&)) {
+  template <typename Read>
+  std::invoke_result_t<Read, Cursor&> one(Read read) {
     return r_.one_form(args_.element(), [read](Reader& r, const XMLElement* e) {
       Cursor c(r, e);
       return read(c);
