@@ -60,6 +60,16 @@ namespace setplay::forms {
 using syntax::FormId;
 using syntax::Kind;
 
+// The one of the `N` values of `Enum` that ir::name spells `text` (a team, a
+// parameter type): the IR's spelling, read back.
+template <typename Enum, std::size_t N>
+std::optional<Enum> named(std::string_view text) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (ir::name(static_cast<Enum>(i)) == text) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
+}
+
 // A word of a closed set (a play mode, a comparison operator): its value, or
 // nothing after reporting `unknown` with the nearest spelling as a fix.
 template <typename C, typename Parse, typename Suggest, typename Unknown>
@@ -87,6 +97,23 @@ template <typename C>
 std::optional<ir::CompareOp> compare_op_word(C& c, std::string_view text, Location at) {
   return closed_word(c, text, at, ir::parse_compare_op, ir::suggest_compare_op,
                      [](Location l, std::string_view t) { return diag::unknown_comparison(l, t); });
+}
+
+// A form of one keyword (`(bpos :region R)`, `(playerRole :roleName N)`):
+// the value `read(args)` gives for it, or nothing when the form is
+// incomplete or the value bad (reported). `range` gets the form's range once
+// the form is read.
+template <typename C, typename Read>
+auto read_single(C& c, FormId id, SourceRange& range, Read read)
+    -> decltype(read(std::declval<typename C::Keywords&>())) {
+  typename C::Keywords args(c, id);
+  if (!args.opened()) return std::nullopt;
+  decltype(read(args)) value;
+  while (args.next()) value = read(args);
+  const bool complete = args.finish();
+  range = args.range();
+  if (!complete) return std::nullopt;
+  return value;
 }
 
 // The item reader of a list: reads one item with `read` (a construct reader

@@ -10,14 +10,6 @@
 
 namespace setplay::forms {
 
-inline std::optional<ir::ParamType> param_type(std::string_view head) {
-  if (head == "integer") return ir::ParamType::integer;
-  if (head == "decimal") return ir::ParamType::decimal;
-  if (head == "ptVar") return ir::ParamType::point;
-  if (head == "regVar") return ir::ParamType::region;
-  return std::nullopt;
-}
-
 inline std::optional<bool> parse_boolean(std::string_view text) {
   if (text == "true") return true;
   if (text == "false") return false;
@@ -30,17 +22,12 @@ std::optional<ir::Parameter> read_parameter(C& c) {
   auto sink = c.attach(param.comments);
   auto head = c.head(Kind::parameter);
   if (!head) return std::nullopt;
-  param.type = *param_type(*head);
-  typename C::Keywords args(c, FormId::param_integer);
-  if (!args.opened()) return std::nullopt;
-  std::optional<std::string> name;
-  while (args.next()) {
+  param.type = *named<ir::ParamType, 4>(*head);  // the head is a parameter form
+  auto name = read_single(c, FormId::param_integer, param.range, [&](auto& args) {
     param.name_range = args.value_range();
-    name = args.name_value("a parameter name");
-  }
-  bool complete = args.finish();
-  param.range = args.range();
-  if (!complete || !name) return std::nullopt;
+    return args.name_value("a parameter name");
+  });
+  if (!name) return std::nullopt;
   param.name = std::move(*name);
   return param;
 }

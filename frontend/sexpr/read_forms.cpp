@@ -99,10 +99,8 @@ std::optional<ir::Comparison> Cursor::comparison(std::string_view head, SourceRa
       cmp.op = *op;
       auto value = p_.integer(What(head, What::Style::value_of), limits::comparison_minimum(head),
                               limits::kMaxCount);
-      if (value) {
-        cmp.value = *value;
-        ok = true;
-      }
+      ok = value.has_value();
+      if (value) cmp.value = *value;
     } else if (op) {
       p_.report(diag::wrong_arity(p_.loc(form->head_range), head, "an operator and an integer", 1));
     }
@@ -154,11 +152,8 @@ std::optional<ir::Integer> Cursor::Keywords::player_number() {
 
 std::optional<ir::PlayerList> Parser::player_list(What key, bool in_players_list) {
   ir::PlayerList list;
-  bool ok = list_of(Items::player, key, false, list.bare_single, list.range, [&] {
-    auto p = player_ref(in_players_list);
-    if (p) list.items.push_back(std::move(*p));
-    return p.has_value();
-  });
+  auto append = forms::append_read(list.items, [in_players_list](Parser& p) { return p.player_ref(in_players_list); });
+  bool ok = list_of(Items::player, key, false, list.bare_single, list.range, [&] { return append(*this); });
   if (!ok && list.items.empty()) return std::nullopt;
   return list;
 }

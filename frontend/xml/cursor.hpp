@@ -7,6 +7,9 @@
 #include <string>
 
 #include "../common/value_limits.hpp"
+#include "../forms/read_conditions.hpp"
+#include "../forms/read_geometry.hpp"
+#include "../forms/read_players.hpp"
 #include "reader.hpp"
 
 namespace setplay::xml {
@@ -75,7 +78,7 @@ class Cursor {
   // Spelling notes are the s-expression writer's; XML keeps none.
   struct NoSpelling {};
   static NoSpelling spelling_scope(std::vector<ir::SpellingNote>&) { return {}; }
-  std::optional<ir::Action> action() { return r_.action(e_); }
+  std::optional<ir::Action> action();  // read_forms.cpp
   std::optional<ir::Participation> participation() { return r_.participation(e_); }
   // XML has no bare players; the comments before the element go to the
   // enclosing node, a player reference being no commentable node.
@@ -124,7 +127,7 @@ class Cursor::Keywords {
   Location key_loc(std::size_t index) const { return args_.key_location(index); }
 
   // The value of the current key.
-  std::optional<ir::Region> region() { return r_.region_in(args_.element()); }
+  std::optional<ir::Region> region() { return one(&forms::read_region<Cursor>); }
   std::optional<ir::PlayerList> player_list(bool declaring = false) {
     return r_.player_list(args_.element(), declaring);
   }
@@ -133,11 +136,9 @@ class Cursor::Keywords {
   }
   std::optional<ir::DecimalValue> decimal() { return r_.decimal(e_, args_.attribute(), args_.element(), key_what()); }
   std::optional<ir::Object> object() { return r_.one_form(args_.element(), &Reader::object); }
-  std::optional<ir::Point> point() { return r_.point_in(args_.element()); }
-  std::optional<ir::Condition> condition() { return r_.condition_in(args_.element()); }
-  std::optional<ir::PlayerRef> player() {
-    return r_.one_form(args_.element(), [](Reader& r, const XMLElement* v) { return r.player_ref(v); });
-  }
+  std::optional<ir::Point> point() { return one(&forms::read_point<Cursor>); }
+  std::optional<ir::Condition> condition() { return one(&forms::read_condition<Cursor>); }
+  std::optional<ir::PlayerRef> player() { return one([](Cursor& c) { return forms::read_player_ref(c, false); }); }
   std::optional<ir::Number> number(bool non_negative) {
     return r_.number(e_, args_.attribute(), key_what(), non_negative);
   }
@@ -148,10 +149,7 @@ class Cursor::Keywords {
   template <typename F>
   bool list(Kind, bool allow_empty, bool& /*bare_single*/, SourceRange& range, F item) {
     range = r_.range(args_.element());
-    return r_.list(args_.element(), allow_empty, [&](const XMLElement* e) {
-      Cursor sub(r_, e);
-      return item(sub);
-    });
+    return each(allow_empty, item);
   }
   std::optional<std::string> name_value(std::string_view what) { return r_.name_value(e_, args_.attribute(), what); }
   SourceRange value_range() const { return r_.loc_value(e_, args_.attribute()).range; }
@@ -159,10 +157,7 @@ class Cursor::Keywords {
   // where the element stands.
   template <typename F>
   std::optional<Location> point_list(std::size_t /*want*/, F item) {
-    r_.list(args_.element(), true, [&](const XMLElement* p) {
-      Cursor sub(r_, p);
-      return item(sub);
-    });
+    each(true, item);
     return r_.loc(args_.element());
   }
   std::optional<ir::Integer> player_number() {
@@ -185,10 +180,7 @@ class Cursor::Keywords {
   // `<steps>`: calls item(Cursor&) for each step.
   template <typename F>
   void steps(F item) {
-    r_.list(args_.element(), false, [&](const XMLElement* e) {
-      Cursor sub(r_, e);
-      return item(sub);
-    });
+    each(false, item);
   }
 
   // The current key in a message: "`id`"; key_what() spells it out only
@@ -197,6 +189,22 @@ class Cursor::Keywords {
   lexical::What key_what() const { return {keys_[key_].name, lexical::What::Style::code}; }
 
  private:
+  // The one form in the key's element, read by a construct reader (forms::read_point...).
+  template <typename Read>
+  std::invoke_result_t<Read, Cursor&> one(Read read) {
+    return r_.one_form(args_.element(), [read](Reader& r, const XMLElement* e) {
+      Cursor c(r, e);
+      return read(c);
+    });
+  }
+  // The key's element as a list: item(Cursor&) for each element inside.
+  template <typename F>
+  bool each(bool allow_empty, F& item) {
+    return r_.list(args_.element(), allow_empty, [&](const XMLElement* e) {
+      Cursor sub(r_, e);
+      return item(sub);
+    });
+  }
 
   Reader& r_;
   const XMLElement* e_;

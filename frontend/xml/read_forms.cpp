@@ -70,15 +70,7 @@ std::optional<ir::Participation> Reader::participation(const XMLElement* e) {
   return part;
 }
 
-std::optional<ir::Action> Reader::action(const XMLElement* e) {
-  Cursor c(*this, e);
-  return forms::read_action(c);
-}
-
-std::optional<ir::Condition> Reader::condition(const XMLElement* e) {
-  Cursor c(*this, e);
-  return forms::read_condition(c);
-}
+std::optional<ir::Action> Cursor::action() { return forms::read_action(*this); }
 
 std::string Cursor::word_fix(std::string_view word) {
   std::string out;
@@ -139,11 +131,8 @@ std::optional<ir::PlayerRef> Reader::player_ref(const XMLElement* e, bool declar
 std::optional<ir::PlayerList> Reader::player_list(const XMLElement* holder, bool declaring) {
   ir::PlayerList players;
   players.range = range(holder);
-  bool ok = list(holder, false, [&](const XMLElement* item) {
-    auto p = player_ref(item, declaring);
-    if (p) players.items.push_back(std::move(*p));
-    return p.has_value();
-  });
+  bool ok = list(holder, false,
+                 forms::append_read(players.items, [&](const XMLElement* item) { return player_ref(item, declaring); }));
   if (!ok && players.items.empty()) return std::nullopt;
   return players;
 }

@@ -62,11 +62,7 @@ class Reader {
   // --- forms: each reads one construct from its element ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
   std::optional<ir::Participation> participation(const XMLElement* e);
-  std::optional<ir::Action> action(const XMLElement* e);
-  std::optional<ir::Condition> condition(const XMLElement* e);
   std::optional<ir::PlayerRef> player_ref(const XMLElement* e, bool declaring = false);
-  std::optional<ir::Point> point(const XMLElement* e);
-  std::optional<ir::Region> region(const XMLElement* e);
   std::optional<ir::Object> object(const XMLElement* e);
   // `<pt>`, spelled apart from `(pt ...)` (the other points are read by
   // forms/read_geometry.hpp).
@@ -86,9 +82,6 @@ class Reader {
   template <typename F>
   bool list(const XMLElement* holder, bool allow_empty, F item);
   std::optional<ir::PlayerList> player_list(const XMLElement* holder, bool declaring = false);
-  std::optional<ir::Region> region_in(const XMLElement* holder) { return one_form(holder, &Reader::region); }
-  std::optional<ir::Point> point_in(const XMLElement* holder) { return one_form(holder, &Reader::point); }
-  std::optional<ir::Condition> condition_in(const XMLElement* holder) { return one_form(holder, &Reader::condition); }
 
   // Forms with positional children only (`and`, `seq`, `at`, `sum`) take no
   // attributes: each is reported.
