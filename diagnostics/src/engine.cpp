@@ -117,27 +117,67 @@ void DiagnosticEngine::report(Diagnostic diagnostic) {
   admit(std::move(diagnostic));
 }
 
-void DiagnosticEngine::merge(std::vector<Diagnostic> collected) {
-  for (Diagnostic& d : collected) {
-    if (d.kind != DiagnosticKind::too_many_errors) admit(std::move(d));
+void DiagnosticEngine::report_all(std::vector<Diagnostic> batch) { admit_all(batch, false); }
+
+void DiagnosticEngine::merge(std::vector<Diagnostic> collected) { admit_all(collected, true); }
+
+// from_file: a per-file engine's output (merge): quotes are elided already
+// and its too_many_errors note is dropped.
+void DiagnosticEngine::admit_all(std::vector<Diagnostic>& batch, bool from_file) {
+  if (limit_reached_) return;
+  if (!diagnostics_.empty()) {
+    // Room for the batch at once, still doubling, not once per push.
+    std::size_t needed = diagnostics_.size() + batch.size();
+    if (diagnostics_.capacity() < needed) diagnostics_.reserve(std::max(needed, 2 * diagnostics_.capacity()));
+    for (Diagnostic& d : batch) {
+      if (from_file && d.kind == DiagnosticKind::too_many_errors) continue;
+      if (from_file) {
+        admit(std::move(d));
+      } else {
+        report(std::move(d));
+      }
+    }
+    return;
   }
+  diagnostics_.swap(batch);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < diagnostics_.size(); ++i) {
+    Diagnostic& d = diagnostics_[i];
+    if (from_file && d.kind == DiagnosticKind::too_many_errors) continue;
+    if (!from_file) {
+      elide_long_quotes(d.message);
+      for (Note& note : d.notes) elide_long_quotes(note.message);
+    }
+    if (!accept(d)) continue;
+    if (kept != i) diagnostics_[kept] = std::move(d);
+    ++kept;
+    if (reach_cap()) break;
+  }
+  diagnostics_.resize(kept);
+  if (limit_reached_) diagnostics_.push_back(diag::too_many_errors(Location{}, errors_));
 }
 
-void DiagnosticEngine::admit(Diagnostic diagnostic) {
-  if (limit_reached_) return;
+bool DiagnosticEngine::accept(Diagnostic& diagnostic) {
   // Errors of the input cannot be switched off; warnings can.
-  if (diagnostic.severity == Severity::warning && !policy_.is_enabled(diagnostic.kind)) return;
+  if (diagnostic.severity == Severity::warning && !policy_.is_enabled(diagnostic.kind)) return false;
   if (diagnostic.severity == Severity::warning && policy_.warnings_as_errors) diagnostic.severity = Severity::error;
   if (diagnostic.severity == Severity::error) {
     ++errors_;
   } else if (diagnostic.severity == Severity::warning) {
     ++warnings_;
   }
+  return true;
+}
+
+bool DiagnosticEngine::reach_cap() {
+  if (max_errors_ != 0 && errors_ >= max_errors_) limit_reached_ = true;
+  return limit_reached_;
+}
+
+void DiagnosticEngine::admit(Diagnostic diagnostic) {
+  if (limit_reached_ || !accept(diagnostic)) return;
   diagnostics_.push_back(std::move(diagnostic));
-  if (max_errors_ != 0 && errors_ >= max_errors_) {
-    limit_reached_ = true;
-    diagnostics_.push_back(diag::too_many_errors(Location{}, errors_));
-  }
+  if (reach_cap()) diagnostics_.push_back(diag::too_many_errors(Location{}, errors_));
 }
 
 std::vector<Diagnostic> DiagnosticEngine::take() {

@@ -34,9 +34,9 @@ FileFindings lint_file(const SourceManager& sources, FileId file, const CheckOpt
   if (checks.compat_libsetplay && result.setplays.empty() && !trailing.empty() && !local.has_errors()) {
     check_compat_no_setplay(file, sources.file(file).text(), findings);
   }
-  if (!local.limit_reached()) {
-    for (Diagnostic& d : findings) local.report(std::move(d));
-  }
+  // One array of findings throughout: the engine keeps findings' own when
+  // the reader reported nothing, and the run's engine keeps the file's.
+  local.report_all(std::move(findings));
   result.diagnostics = local.take();
   return result;
 }

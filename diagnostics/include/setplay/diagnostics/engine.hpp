@@ -31,10 +31,15 @@ class DiagnosticEngine {
       : max_errors_(max_errors), policy_(std::move(policy)) {}
 
   void report(Diagnostic diagnostic);
+  // report() of each, in order. While nothing is kept yet the batch's own
+  // array is kept (filtered in place), so that a file's many findings are
+  // never held in two arrays at once.
+  void report_all(std::vector<Diagnostic> batch);
   // What a per-file engine (no policy) collected, in its order: this engine's
   // policy and cap are applied here, once. The file's own too_many_errors note
   // is dropped (this engine adds its own), and quotes, elided when the file's
   // engine took them, are not elided again.
+  // Like report_all, it keeps the batch's own array while nothing is kept.
   void merge(std::vector<Diagnostic> collected);
 
   // True once the error cap is reached: readers stop early, nothing more is kept.
@@ -49,6 +54,11 @@ class DiagnosticEngine {
 
  private:
   void admit(Diagnostic diagnostic);  // the policy and the cap
+  // The policy and the counts; false when the policy drops it.
+  bool accept(Diagnostic& diagnostic);
+  // True, and limit_reached(), once the errors reach the cap.
+  bool reach_cap();
+  void admit_all(std::vector<Diagnostic>& batch, bool from_file);
 
   std::size_t max_errors_;
   DiagnosticPolicy policy_;
