@@ -12,6 +12,8 @@ target_link_libraries(setplay_unit_tests PRIVATE Catch2::Catch2WithMain setplay:
 target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frontend/sexpr)
 # So is the field scene of the drawings (test_field_drawing.cpp).
 target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)
+# And the XML reader's whole-document path, which test_xml_pieces.cpp compares with the pieces.
+target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frontend/xml)
 target_compile_definitions(setplay_unit_tests PRIVATE
   SETPLAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 setplay_warnings(setplay_unit_tests)

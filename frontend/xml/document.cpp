@@ -1,4 +1,8 @@
 // The document: prescan, tinyxml2, the root element, the setplays in it.
+// tinyxml2 parses one child of the root at a time where the outline allows
+// (docs/architecture.md, "Streaming"), the whole document otherwise.
+#include "document.hpp"
+
 #include <array>
 
 #include "reader.hpp"
@@ -71,35 +75,6 @@ bool Reader::root(const XMLElement* e) {
   return ok;
 }
 
-ir::Playbook Reader::playbook(const tinyxml2::XMLDocument& doc) {
-  ir::Playbook book;
-  book.file = file_;
-  book.trailing_comments = each_setplay(doc, [&](ir::Setplay&& sp) { book.setplays.push_back(std::move(sp)); });
-  return book;
-}
-
-ir::Comments Reader::each_setplay(const tinyxml2::XMLDocument& doc, const SetplayHandler& handle) {
-  for (const XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
-    if (const auto* c = n->ToComment()) {
-      collect(c);  // before the root: the first setplay's; after it: trailing
-      continue;
-    }
-    const XMLElement* e = n->ToElement();
-    if (e == nullptr || !root(e)) continue;
-    Children children(*this, e);
-    for (const XMLElement* child = children.next(); child != nullptr && !stopped(); child = children.next()) {
-      if (std::string_view(child->Name()) == "setplay") {
-        if (auto sp = setplay(child)) handle(std::move(*sp));
-      } else {
-        flush_comments();
-        report(diag::expected_setplay(loc(child), found(child)));
-      }
-    }
-  }
-  flush_comments();
-  return std::move(trailing_);
-}
-
 namespace {
 // tinyxml2's errors in words; the prescan has caught most mistakes already.
 std::string describe(const tinyxml2::XMLDocument& doc) {
@@ -119,17 +94,130 @@ std::string describe(const tinyxml2::XMLDocument& doc) {
 }
 }  // namespace
 
+void Reader::root_child(const XMLElement* child, const SetplayHandler& handle) {
+  if (std::string_view(child->Name()) == "setplay") {
+    if (auto sp = setplay(child)) handle(std::move(*sp));
+  } else {
+    flush_comments();
+    report(diag::expected_setplay(loc(child), found(child)));
+  }
+}
+
+ir::Comments Reader::each_setplay(const tinyxml2::XMLDocument& doc, const SetplayHandler& handle) {
+  for (const XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
+    if (const auto* c = n->ToComment()) {
+      collect(c);  // before the root: the first setplay's; after it: trailing
+      continue;
+    }
+    const XMLElement* e = n->ToElement();
+    if (e == nullptr || !root(e)) continue;
+    Children children(*this, e);
+    for (const XMLElement* child = children.next(); child != nullptr && !stopped(); child = children.next()) {
+      root_child(child, handle);
+    }
+  }
+  flush_comments();
+  return std::move(trailing_);
+}
+
+// What the pieces of a document are, each parsed apart: the text before the
+// root, its start tag as `<playbook .../>`, the root's content after its last
+// child, and the text after the root, all parsed before anything is read (so
+// that a piece tinyxml2 refuses sends the caller to the whole document), and
+// one child of the root after another, each with the comments before it.
+struct Pieces {
+  std::string_view text;
+  FileId file;
+  std::size_t max_depth;
+  PrescanResult& scan;
+  const SourceFile& source;
+  tinyxml2::XMLDocument prolog{true, tinyxml2::PRESERVE_WHITESPACE};
+  tinyxml2::XMLDocument root{true, tinyxml2::PRESERVE_WHITESPACE};
+  tinyxml2::XMLDocument tail{true, tinyxml2::PRESERVE_WHITESPACE};
+  tinyxml2::XMLDocument epilog{true, tinyxml2::PRESERVE_WHITESPACE};
+  tinyxml2::XMLDocument child{true, tinyxml2::PRESERVE_WHITESPACE};  // reused: one child's DOM at a time
+  std::size_t tail_begin = 0;  // after the root's last child
+
+  // tinyxml2 counts lines from 1 where it starts; the source's line of `at`, less one.
+  int newlines_before(std::size_t at) const {
+    return static_cast<int>(source.line_column(static_cast<std::uint32_t>(at)).line) - 1;
+  }
+};
+
+namespace {
+bool parse(tinyxml2::XMLDocument& doc, std::string_view piece) {
+  return doc.Parse(piece.data(), piece.size()) == tinyxml2::XML_SUCCESS;
+}
+// Between elements the reader looks at comments only.
+bool has_comment(std::string_view piece) { return piece.find("<!--") != std::string_view::npos; }
+
+// Parses every piece but the children; false when tinyxml2 refuses one.
+bool parse_ahead(Pieces& p) {
+  const Outline& o = p.scan.outline;
+  p.tail_begin = o.cuts.empty() ? o.root_end : o.cuts.back();
+  std::string_view prolog = p.text.substr(0, o.root.begin);
+  std::string_view tail = p.text.substr(p.tail_begin, o.content_end - p.tail_begin);
+  std::string_view epilog = p.text.substr(o.after_root);
+  if (has_comment(prolog) && !parse(p.prolog, prolog)) return false;
+  if (has_comment(tail) && !parse(p.tail, tail)) return false;
+  if (has_comment(epilog) && !parse(p.epilog, epilog)) return false;
+  std::string shell(p.text.substr(o.root.begin, o.root_end - o.root.begin));
+  if (!shell.ends_with("/>")) shell.insert(shell.size() - 1, "/");
+  if (!parse(p.root, shell)) return false;
+  XMLElement* root = p.root.RootElement();
+  if (root == nullptr || root->NextSiblingElement() != nullptr || o.root.name != root->Name()) return false;
+  root->SetUserData(&p.scan.outline.root);
+  return true;
+}
+}  // namespace
+
+ir::Comments Reader::each_setplay(Pieces& p, const SetplayHandler& handle) {
+  // Comments before and after the root, and between its children, in the
+  // order each_setplay(doc) meets them; nothing else there counts.
+  auto comments = [&](const tinyxml2::XMLDocument& doc, std::size_t at) {
+    set_line_base(p.newlines_before(at));
+    for (const XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
+      if (const auto* c = n->ToComment()) collect(c);
+    }
+  };
+  const Outline& o = p.scan.outline;
+  comments(p.prolog, 0);
+  set_line_base(p.newlines_before(o.root.begin));
+  if (root(p.root.RootElement())) {
+    bool stop = false;
+    std::size_t from = o.root_end;
+    for (std::size_t k = 0; k < o.cuts.size() && !stop; from = o.cuts[k++]) {
+      PrescanResult tags = prescan_tags(p.text, p.file, p.max_depth, o, from, o.cuts[k], diagnostics_);
+      if (!tags.ok) return {};  // cannot be: the outline's scan found nothing here
+      set_line_base(p.newlines_before(from));
+      if (!parse(p.child, p.text.substr(from, o.cuts[k] - from))) {
+        report(diag::xml_malformed(loc_line(p.child.ErrorLineNum()), describe(p.child)));
+        return {};  // neither can this: the whole document would not parse either
+      }
+      index(p.child, tags);
+      for (const XMLNode* n = p.child.FirstChild(); n != nullptr && !stop; n = n->NextSibling()) {
+        if (const auto* c = n->ToComment()) {
+          collect(c);
+        } else if (const XMLElement* e = n->ToElement()) {
+          stop = stopped();
+          if (!stop) root_child(e, handle);
+        }
+      }
+    }
+    if (!stop) comments(p.tail, p.tail_begin);
+  }
+  comments(p.epilog, o.after_root);
+  flush_comments();
+  return std::move(trailing_);
+}
+
 }  // namespace setplay::xml
 
 namespace setplay {
 
-ir::Comments xml::read_xml_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
-                                const SetplayHandler& handle, const ReadOptions& options) {
-  const SourceFile& source = sources.file(file);
-  std::size_t limit = std::min(options.max_depth, xml::kTinyxml2MaxDepth);
-  xml::PrescanResult scan = xml::prescan(source.text(), file, limit, diagnostics);
-  if (!scan.ok) return {};
-
+namespace {
+ir::Comments read_whole(const SourceFile& source, FileId file, DiagnosticEngine& diagnostics, xml::PrescanResult& scan,
+                        const SetplayHandler& handle) {
   tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
   xml::Reader reader(source, file, diagnostics);
   if (doc.Parse(source.text().data(), source.text().size()) != tinyxml2::XML_SUCCESS) {
@@ -138,6 +226,32 @@ ir::Comments xml::read_xml_each(const SourceManager& sources, FileId file, Diagn
   }
   reader.index(doc, scan);
   return reader.each_setplay(doc, handle);
+}
+}  // namespace
+
+ir::Comments xml::read_xml_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                                const SetplayHandler& handle, const ReadOptions& options) {
+  const SourceFile& source = sources.file(file);
+  std::size_t limit = std::min(options.max_depth, xml::kTinyxml2MaxDepth);
+  xml::PrescanResult scan = xml::prescan(source.text(), file, limit, diagnostics, xml::Record::outline);
+  if (!scan.ok) return {};
+  if (scan.outline.sliceable) {
+    xml::Pieces pieces{source.text(), file, limit, scan, source};
+    if (xml::parse_ahead(pieces)) return xml::Reader(source, file, diagnostics).each_setplay(pieces, handle);
+  }
+  // The same scan again, recording every tag: it reported nothing the first time.
+  DiagnosticEngine again;
+  xml::PrescanResult tags = xml::prescan(source.text(), file, limit, again, xml::Record::tags);
+  return read_whole(source, file, diagnostics, tags, handle);
+}
+
+ir::Comments xml::read_xml_each_whole(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
+                                      const SetplayHandler& handle, const ReadOptions& options) {
+  const SourceFile& source = sources.file(file);
+  std::size_t limit = std::min(options.max_depth, xml::kTinyxml2MaxDepth);
+  xml::PrescanResult scan = xml::prescan(source.text(), file, limit, diagnostics, xml::Record::tags);
+  if (!scan.ok) return {};
+  return read_whole(source, file, diagnostics, scan, handle);
 }
 
 ir::Playbook read_xml(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,

@@ -21,8 +21,8 @@ bool name_char(char c) { return name_start(c) || (c >= '0' && c <= '9') || c == 
 
 class Scanner {
  public:
-  Scanner(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics)
-      : t_(text), file_(file), max_depth_(max_depth), diagnostics_(diagnostics) {}
+  Scanner(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics, Record record)
+      : t_(text), file_(file), max_depth_(max_depth), diagnostics_(diagnostics), record_(record) {}
 
   PrescanResult run() {
     check_bytes();
@@ -37,6 +37,29 @@ class Scanner {
       markup();
     }
     if (!fatal_) finish();
+    result_.ok = ok_;
+    return std::move(result_);
+  }
+
+  // [begin, end) inside the root, as run() would scan it: the root is open,
+  // its namespace declarations in scope. Bytes were checked by run().
+  PrescanResult run_inside(const TagSpan& root, std::size_t begin, std::size_t end) {
+    root_seen_ = true;
+    if (namespaces(root)) {
+      open_.push_back({root.name, root.begin, root.name_end, bindings_.size(), kNoTag});
+      pos_ = begin;
+      while (pos_ < end && !fatal_) {
+        std::size_t lt = t_.find('<', pos_);
+        if (lt == std::string_view::npos || lt >= end) {
+          text(pos_, end);
+          break;
+        }
+        text(pos_, lt);
+        if (fatal_) break;
+        pos_ = lt;
+        markup();
+      }
+    }
     result_.ok = ok_;
     return std::move(result_);
   }
@@ -146,6 +169,7 @@ class Scanner {
   }
 
   void text(std::size_t begin, std::size_t end) {
+    if (open_.size() == 1 && skip_space(begin) < end) result_.outline.sliceable = false;
     if (open_.empty()) {
       std::size_t first = skip_space(begin);
       if (first < end) {
@@ -187,6 +211,7 @@ class Scanner {
 
   void cdata() {
     if (open_.empty()) return malformed(pos_, pos_ + 9, "a CDATA section outside the root element");
+    if (open_.size() == 1) result_.outline.sliceable = false;
     std::size_t end = t_.find("]]>", pos_ + 9);
     if (end == std::string_view::npos) return malformed(pos_, pos_ + 9, "this CDATA section is never closed with `]]>`");
     pos_ = end + 3;
@@ -244,9 +269,17 @@ class Scanner {
       fatal_ = true;
       return;
     }
-    result_.tags[top.tag].close_begin = static_cast<std::uint32_t>(pos_);
+    if (top.tag != kNoTag) result_.tags[top.tag].close_begin = static_cast<std::uint32_t>(pos_);
     bindings_.resize(top.scope);
     open_.pop_back();
+    if (record_ == Record::outline) {
+      if (open_.empty()) {
+        result_.outline.content_end = static_cast<std::uint32_t>(pos_);
+        result_.outline.after_root = static_cast<std::uint32_t>(gt + 1);
+      } else if (open_.size() == 1) {
+        result_.outline.cuts.push_back(static_cast<std::uint32_t>(gt + 1));
+      }
+    }
     pos_ = gt + 1;
   }
 
@@ -257,7 +290,14 @@ class Scanner {
     if (open_.empty() && root_seen_) {
       return malformed(pos_, name_end, fmt::format("a second root element `<{}>`: a document has one", name));
     }
-    TagSpan tag{name, static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(name_end), 0, {}};
+    // One TagSpan reused: its attributes keep their capacity, so a tag
+    // costs no allocation unless it is kept.
+    TagSpan& tag = scratch_;
+    tag.name = name;
+    tag.begin = static_cast<std::uint32_t>(pos_);
+    tag.name_end = static_cast<std::uint32_t>(name_end);
+    tag.close_begin = 0;
+    tag.attributes.clear();
     std::size_t i = name_end;
     bool empty = false;
     for (;;) {
@@ -304,12 +344,22 @@ class Scanner {
       return;
     }
     root_seen_ = true;
+    const bool is_root = open_.empty();
     if (empty) {
       bindings_.resize(scope);
     } else {
-      open_.push_back({name, tag.begin, tag.name_end, scope, result_.tags.size()});
+      open_.push_back({name, tag.begin, tag.name_end, scope, record_ == Record::tags ? result_.tags.size() : kNoTag});
     }
-    result_.tags.push_back(std::move(tag));
+    if (record_ == Record::tags) {
+      result_.tags.push_back(tag);
+    } else if (is_root) {
+      Outline& o = result_.outline;
+      o.root = tag;
+      o.root_end = static_cast<std::uint32_t>(i);
+      if (empty) o.content_end = o.after_root = o.root_end;
+    } else if (empty && open_.size() == 1) {
+      result_.outline.cuts.push_back(static_cast<std::uint32_t>(i));
+    }
     pos_ = i;
   }
 
@@ -372,12 +422,14 @@ class Scanner {
     }
   }
 
+  static constexpr std::size_t kNoTag = static_cast<std::size_t>(-1);
+
   struct Open {
     std::string_view name;
     std::uint32_t begin = 0;
     std::uint32_t name_end = 0;
     std::size_t scope = 0;  // bindings_ before this element's declarations
-    std::size_t tag = 0;    // its TagSpan in result_.tags
+    std::size_t tag = 0;    // its TagSpan in result_.tags, or kNoTag
   };
 
   // The namespace declarations in scope, innermost last: a default
@@ -425,6 +477,8 @@ class Scanner {
   FileId file_;
   std::size_t max_depth_;
   DiagnosticEngine& diagnostics_;
+  Record record_;
+  TagSpan scratch_;  // the start tag being scanned
   std::size_t pos_ = 0;
   std::size_t start_ = 0;  // after a byte order mark
   bool ok_ = true;
@@ -438,8 +492,14 @@ class Scanner {
 
 }  // namespace
 
-PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics) {
-  return Scanner(text, file, max_depth, diagnostics).run();
+PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics,
+                      Record record) {
+  return Scanner(text, file, max_depth, diagnostics, record).run();
+}
+
+PrescanResult prescan_tags(std::string_view text, FileId file, std::size_t max_depth, const Outline& outline,
+                           std::size_t begin, std::size_t end, DiagnosticEngine& diagnostics) {
+  return Scanner(text, file, max_depth, diagnostics, Record::tags).run_inside(outline.root, begin, end);
 }
 
 }  // namespace setplay::xml

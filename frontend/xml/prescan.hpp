@@ -4,7 +4,9 @@
 // (bad bytes and characters, `--` in comments, unknown entities, repeated
 // attributes, a second root element), and pinpoints tag mistakes with exact
 // columns where tinyxml2 knows only lines. It also records where every tag
-// and attribute is, so that the reader can give columns.
+// and attribute is, so that the reader can give columns, or only the
+// document's outline, so that the reader can parse one child of the root at a
+// time and ask for the tags of each (prescan_tags) when it gets there.
 #pragma once
 
 #include <cstddef>
@@ -41,12 +43,35 @@ struct TagSpan {
   std::vector<AttributeSpan> attributes;
 };
 
+// Where the root element and its children are, as byte offsets.
+struct Outline {
+  // The root holds nothing but elements, comments and white space, so that
+  // cutting it after each child loses nothing the reader looks at.
+  bool sliceable = true;
+  TagSpan root;                   // its start tag (close_begin not set)
+  std::uint32_t root_end = 0;     // after the `>` of its start tag
+  std::uint32_t content_end = 0;  // the `</` of its end tag; root_end for `<playbook/>`
+  std::uint32_t after_root = 0;   // after the `>` of its end tag
+  std::vector<std::uint32_t> cuts;  // after the `>` that ends each child of the root
+};
+
+enum class Record { tags, outline };
+
 struct PrescanResult {
   bool ok = false;              // nothing reported: tinyxml2 may parse
-  std::vector<TagSpan> tags;    // in document order, as tinyxml2 builds elements
+  std::vector<TagSpan> tags;    // Record::tags: in document order, as tinyxml2 builds elements
+  Outline outline;              // Record::outline
 };
 
 // Reports every problem found (the structural ones stop the scan).
-PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics);
+PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics,
+                      Record record = Record::tags);
+
+// The tags of [begin, end) of `text`, a run of the root's content from one of
+// `outline`'s cuts (or root_end) to the next, after prescan(Record::outline)
+// found nothing: the same scan from there, so it finds nothing either (what
+// it would report goes to `diagnostics`, and ok is then false).
+PrescanResult prescan_tags(std::string_view text, FileId file, std::size_t max_depth, const Outline& outline,
+                           std::size_t begin, std::size_t end, DiagnosticEngine& diagnostics);
 
 }  // namespace setplay::xml

@@ -11,7 +11,7 @@ Reader::Reader(const SourceFile& source, FileId file, DiagnosticEngine& diagnost
 const TagSpan* Reader::tag(const XMLElement* e) const { return static_cast<const TagSpan*>(e->GetUserData()); }
 
 Location Reader::loc_line(int line) const {
-  std::uint32_t n = line > 0 ? static_cast<std::uint32_t>(line) : 1;
+  std::uint32_t n = line > 0 ? static_cast<std::uint32_t>(line + line_base_) : 1;
   std::uint32_t at = n <= source_.line_count() ? source_.line_start(n) : static_cast<std::uint32_t>(source_.text().size());
   return {file_, {at, at}, Precision::line};
 }

@@ -19,6 +19,7 @@
 
 #include "../common/what.hpp"
 #include "../forms/comment_sink.hpp"
+#include "document.hpp"
 #include "prescan.hpp"
 #include "xml_text.hpp"
 #include "setplay/frontend/read.hpp"
@@ -48,16 +49,23 @@ using Kind = syntax::Kind;
 // What a form is anywhere, for "expected an action, found the condition `<playm>`".
 std::optional<Kind> kind_of(std::string_view name);
 
+struct Pieces;
+
 class Reader {
  public:
   Reader(const SourceFile& source, FileId file, DiagnosticEngine& diagnostics);
 
   // Learns where each element's tag is, for columns; without it, lines.
   void index(tinyxml2::XMLDocument& doc, PrescanResult& scan);
-  ir::Playbook playbook(const tinyxml2::XMLDocument& doc);
   // Hands each setplay to `handle` as it is read from the DOM; returns the
   // comments after the last one.
   ir::Comments each_setplay(const tinyxml2::XMLDocument& doc, const SetplayHandler& handle);
+  // The same from the document's pieces, one child of the root parsed at a
+  // time (document.cpp).
+  ir::Comments each_setplay(Pieces& pieces, const SetplayHandler& handle);
+  // tinyxml2 counts lines from the start of the piece it parsed: this many
+  // newlines come before it.
+  void set_line_base(int newlines) { line_base_ = newlines; }
 
   // --- forms: each reads one construct from its element ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
@@ -149,6 +157,7 @@ class Reader {
   friend class Children;
   const TagSpan* tag(const XMLElement* e) const;
   bool root(const XMLElement* e);
+  void root_child(const XMLElement* child, const SetplayHandler& handle);
 
   const SourceFile& source_;
   FileId file_;
@@ -156,6 +165,7 @@ class Reader {
   ir::Comments pending_;
   std::vector<ir::Comments*> sinks_;
   ir::Comments trailing_;
+  int line_base_ = 0;
 };
 
 // The child elements of one element, one at a time: comments before each are
@@ -250,9 +260,5 @@ bool Reader::list(const XMLElement* holder, bool allow_empty, F item) {
   }
   return ok;
 }
-
-// read_xml, handing each setplay over as it is read (read_source_each).
-ir::Comments read_xml_each(const SourceManager& sources, FileId file, DiagnosticEngine& diagnostics,
-                           const SetplayHandler& handle, const ReadOptions& options);
 
 }  // namespace setplay::xml
