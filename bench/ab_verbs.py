@@ -46,6 +46,11 @@ def main():
         ("graph -o file", source, ["graph", "-o", "OUT", source], False),
         ("encode -o file", source, ["encode", "-o", "OUT", source], False),
         ("decode > file", binary, ["decode", binary], True),
+        # The verbs again from the XML form, through the same XML reader as lint.
+        ("fmt (XML) > file", xml, ["fmt", xml], True),
+        ("convert --to sexpr (XML) -o file", xml, ["convert", "--to", "sexpr", "-o", "OUT", xml], False),
+        ("graph (XML) -o file", xml, ["graph", "-o", "OUT", xml], False),
+        ("encode (XML) -o file", xml, ["encode", "-o", "OUT", xml], False),
     ]
     wall = {(c[0], b[0]): [] for c in commands for b in builds}
     rss = {(c[0], b[0]): 0 for c in commands for b in builds}

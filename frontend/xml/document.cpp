@@ -127,8 +127,6 @@ ir::Comments Reader::each_setplay(const tinyxml2::XMLDocument& doc, const Setpla
 // one child of the root after another, each with the comments before it.
 struct Pieces {
   std::string_view text;
-  FileId file;
-  std::size_t max_depth;
   PrescanResult& scan;
   const SourceFile& source;
   tinyxml2::XMLDocument prolog{true, tinyxml2::PRESERVE_WHITESPACE};
@@ -187,8 +185,8 @@ ir::Comments Reader::each_setplay(Pieces& p, const SetplayHandler& handle) {
     bool stop = false;
     std::size_t from = o.root_end;
     for (std::size_t k = 0; k < o.cuts.size() && !stop; from = o.cuts[k++]) {
-      PrescanResult tags = prescan_tags(p.text, p.file, p.max_depth, o, from, o.cuts[k], diagnostics_);
-      if (!tags.ok) return {};  // cannot be: the outline's scan found nothing here
+      PrescanResult tags = prescan_tags(p.text, from, o.cuts[k]);
+      if (!tags.ok) tags.tags.clear();  // lines only; cannot be, as the outline's scan found nothing
       set_line_base(p.newlines_before(from));
       if (!parse(p.child, p.text.substr(from, o.cuts[k] - from))) {
         report(diag::xml_malformed(loc_line(p.child.ErrorLineNum()), describe(p.child)));
@@ -236,7 +234,7 @@ ir::Comments xml::read_xml_each(const SourceManager& sources, FileId file, Diagn
   xml::PrescanResult scan = xml::prescan(source.text(), file, limit, diagnostics, xml::Record::outline);
   if (!scan.ok) return {};
   if (scan.outline.sliceable) {
-    xml::Pieces pieces{source.text(), file, limit, scan, source};
+    xml::Pieces pieces{source.text(), scan, source};
     if (xml::parse_ahead(pieces)) return xml::Reader(source, file, diagnostics).each_setplay(pieces, handle);
   }
   // The same scan again, recording every tag: it reported nothing the first time.

@@ -1,6 +1,8 @@
 #include "prescan.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -13,11 +15,39 @@ namespace {
 
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-bool name_start(char c) {
+constexpr bool name_start(char c) {
   auto u = static_cast<unsigned char>(c);
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':' || u >= 0x80;
 }
-bool name_char(char c) { return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+constexpr bool name_char(char c) { return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+
+// All eight bytes in [0x20, 0x80). No byte borrows in `w - 0x20...` unless
+// one is below 0x20, and the lowest that is then gets its high bit set.
+bool printable_ascii(const char* p) {
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  constexpr std::uint64_t k20 = 0x2020202020202020, k80 = 0x8080808080808080;
+  return ((w | (w - k20)) & k80) == 0;
+}
+
+// For prescan_tags, which spends its time here: name_char as a table, and
+// white space without a call.
+constexpr auto kNameChar = [] {
+  std::array<bool, 256> table{};
+  for (int c = 0; c < 256; ++c) table[static_cast<std::size_t>(c)] = name_char(static_cast<char>(c));
+  return table;
+}();
+
+inline std::size_t name_end_from(std::string_view t, std::size_t i) {
+  if (i >= t.size() || !name_start(t[i])) return i;
+  while (i < t.size() && kNameChar[static_cast<unsigned char>(t[i])]) ++i;
+  return i;
+}
+
+inline std::size_t skip_space_from(std::string_view t, std::size_t i) {
+  while (i < t.size() && (t[i] == ' ' || t[i] == '\n' || t[i] == '\t' || t[i] == '\r')) ++i;
+  return i;
+}
 
 class Scanner {
  public:
@@ -37,29 +67,6 @@ class Scanner {
       markup();
     }
     if (!fatal_) finish();
-    result_.ok = ok_;
-    return std::move(result_);
-  }
-
-  // [begin, end) inside the root, as run() would scan it: the root is open,
-  // its namespace declarations in scope. Bytes were checked by run().
-  PrescanResult run_inside(const TagSpan& root, std::size_t begin, std::size_t end) {
-    root_seen_ = true;
-    if (namespaces(root)) {
-      open_.push_back({root.name, root.begin, root.name_end, bindings_.size(), kNoTag});
-      pos_ = begin;
-      while (pos_ < end && !fatal_) {
-        std::size_t lt = t_.find('<', pos_);
-        if (lt == std::string_view::npos || lt >= end) {
-          text(pos_, end);
-          break;
-        }
-        text(pos_, lt);
-        if (fatal_) break;
-        pos_ = lt;
-        markup();
-      }
-    }
     result_.ok = ok_;
     return std::move(result_);
   }
@@ -85,6 +92,11 @@ class Scanner {
   void check_bytes() {
     bool in_bad_run = false;
     for (std::size_t i = 0; i < t_.size();) {
+      if (i + 8 <= t_.size() && printable_ascii(t_.data() + i)) {  // eight at a time
+        in_bad_run = false;
+        i += 8;
+        continue;
+      }
       auto c = static_cast<unsigned char>(t_[i]);
       if ((c >= 0x20 && c < 0x80) || c == '\n' || c == '\t' || c == '\r') {  // the common case, quickly
         in_bad_run = false;
@@ -497,9 +509,62 @@ PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth,
   return Scanner(text, file, max_depth, diagnostics, record).run();
 }
 
-PrescanResult prescan_tags(std::string_view text, FileId file, std::size_t max_depth, const Outline& outline,
-                           std::size_t begin, std::size_t end, DiagnosticEngine& diagnostics) {
-  return Scanner(text, file, max_depth, diagnostics, Record::tags).run_inside(outline.root, begin, end);
+// Only where the tags are: in a document the scan found clean, text holds no
+// `<` and every markup ends where the scan found it ending, so each `<`
+// starts a comment, a CDATA section, an end tag or a start tag, and nothing
+// needs checking again. Anything else (which cannot be) returns ok false.
+PrescanResult prescan_tags(std::string_view t, std::size_t begin, std::size_t end) {
+  PrescanResult out;
+  std::vector<std::size_t> open;  // in out.tags
+  std::size_t i = begin;
+  auto fail = [&] {
+    out.ok = false;
+    return std::move(out);
+  };
+  while (i < end) {
+    const auto* lt = static_cast<const char*>(std::memchr(t.data() + i, '<', end - i));
+    if (lt == nullptr) break;
+    i = static_cast<std::size_t>(lt - t.data());
+    std::string_view rest = t.substr(i, 9);
+    std::size_t next = std::string_view::npos;
+    if (rest.starts_with("<!--")) {
+      if ((next = t.find("-->", i + 4)) == std::string_view::npos) return fail();
+      i = next + 3;
+    } else if (rest.starts_with("<![CDATA[")) {
+      if ((next = t.find("]]>", i + 9)) == std::string_view::npos) return fail();
+      i = next + 3;
+    } else if (rest.starts_with("</")) {
+      if (open.empty() || (next = t.find('>', i)) == std::string_view::npos) return fail();
+      out.tags[open.back()].close_begin = static_cast<std::uint32_t>(i);
+      open.pop_back();
+      i = next + 1;
+    } else {
+      std::size_t name_end = name_end_from(t, i + 1);
+      TagSpan tag{t.substr(i + 1, name_end - i - 1), static_cast<std::uint32_t>(i),
+                  static_cast<std::uint32_t>(name_end), 0, {}};
+      std::size_t j = skip_space_from(t, name_end);
+      while (j < end && t[j] != '>' && t[j] != '/') {
+        std::size_t attr_end = name_end_from(t, j);
+        std::size_t q = skip_space_from(t, skip_space_from(t, attr_end) + 1);  // after the `=`
+        if (attr_end == j || q >= end) return fail();
+        std::size_t close = t.find(t[q], q + 1);
+        if (close >= end) return fail();
+        tag.attributes.push_back({t.substr(j, attr_end - j), static_cast<std::uint32_t>(j),
+                                  static_cast<std::uint32_t>(q + 1), static_cast<std::uint32_t>(close)});
+        j = skip_space_from(t, close + 1);
+      }
+      if (j >= end) return fail();
+      if (t[j] == '>') {
+        open.push_back(out.tags.size());
+        i = j + 1;
+      } else {
+        i = j + 2;  // `/>`
+      }
+      out.tags.push_back(std::move(tag));
+    }
+  }
+  out.ok = open.empty();
+  return out;
 }
 
 }  // namespace setplay::xml

@@ -68,10 +68,8 @@ PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth,
                       Record record = Record::tags);
 
 // The tags of [begin, end) of `text`, a run of the root's content from one of
-// `outline`'s cuts (or root_end) to the next, after prescan(Record::outline)
-// found nothing: the same scan from there, so it finds nothing either (what
-// it would report goes to `diagnostics`, and ok is then false).
-PrescanResult prescan_tags(std::string_view text, FileId file, std::size_t max_depth, const Outline& outline,
-                           std::size_t begin, std::size_t end, DiagnosticEngine& diagnostics);
+// an outline's cuts (or root_end) to the next, after prescan(Record::outline)
+// found nothing: where they are, without checking anything again.
+PrescanResult prescan_tags(std::string_view text, std::size_t begin, std::size_t end);
 
 }  // namespace setplay::xml

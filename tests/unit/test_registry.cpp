@@ -1,6 +1,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -66,4 +67,64 @@ TEST_CASE("every kind's group agrees with its code range", "[registry]") {
   }
   CHECK(info(DiagnosticKind::compat_missing_id).group == DiagnosticGroup::compat);
   CHECK(info(DiagnosticKind::nul_byte).group == DiagnosticGroup::reader);
+}
+
+namespace {
+// Warnings and errors, a long quote to elide, a file's cap notice.
+std::vector<Diagnostic> batch() {
+  std::vector<Diagnostic> out;
+  out.push_back(diag::unreachable_step(Location{}, 1));
+  out.push_back(diag::unused_role(Location{}, std::string(300, 'r')));
+  out.push_back(diag::nul_byte(Location{}));
+  out.push_back(diag::too_many_errors(Location{}, 7));
+  out.push_back(diag::unreachable_step(Location{}, 2));
+  out.push_back(diag::nul_byte(Location{}));
+  out.push_back(diag::unused_role(Location{}, "b"));
+  return out;
+}
+
+std::vector<std::string> messages(const std::vector<Diagnostic>& ds) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : ds) out.push_back(std::string(d.code()) + " " + std::string(name(d.severity)) + " " + d.message);
+  return out;
+}
+}  // namespace
+
+// report_all and merge keep a batch's own array when nothing is kept yet:
+// the result is that of reporting (admitting) each in turn, with the policy
+// and the cap, into an empty engine and into one that holds some already.
+TEST_CASE("a batch is reported as its diagnostics one by one", "[registry]") {
+  for (std::size_t cap : {0, 1, 2, 3}) {
+    for (bool werror : {false, true}) {
+      for (std::size_t before : {0, 1}) {
+        INFO("cap " << cap << ", werror " << werror << ", before " << before);
+        DiagnosticPolicy policy{{"SP1101"}, {}, werror};
+        DiagnosticEngine one(cap, policy), all(cap, policy), one_merged(cap, policy), merged(cap, policy);
+        for (std::size_t i = 0; i < before; ++i) {
+          for (DiagnosticEngine* e : {&one, &all, &one_merged, &merged}) e->report(diag::unused_role(Location{}, "x"));
+        }
+        for (Diagnostic& d : batch()) one.report(std::move(d));
+        all.report_all(batch());
+        for (Diagnostic& d : batch()) {
+          if (d.kind == DiagnosticKind::too_many_errors) continue;
+          if (d.message.size() > 256) continue;  // merge does not elide: compared below
+          one_merged.report(std::move(d));
+        }
+        std::vector<Diagnostic> file = batch();
+        file.erase(file.begin() + 1);
+        merged.merge(std::move(file));
+        CHECK(messages(all.diagnostics()) == messages(one.diagnostics()));
+        CHECK(all.error_count() == one.error_count());
+        CHECK(all.warning_count() == one.warning_count());
+        CHECK(all.limit_reached() == one.limit_reached());
+        CHECK(messages(merged.diagnostics()) == messages(one_merged.diagnostics()));
+        CHECK(merged.error_count() == one_merged.error_count());
+        CHECK(merged.limit_reached() == one_merged.limit_reached());
+      }
+    }
+  }
+  // The long quote is elided as report() does.
+  DiagnosticEngine engine;
+  engine.report_all(batch());
+  CHECK(engine.diagnostics()[1].message.size() < 100);
 }
