@@ -128,18 +128,12 @@ ir::Comments Reader::each_setplay(const tinyxml2::XMLDocument& doc, const Setpla
 struct Pieces {
   std::string_view text;
   PrescanResult& scan;
-  const SourceFile& source;
   tinyxml2::XMLDocument prolog{true, tinyxml2::PRESERVE_WHITESPACE};
   tinyxml2::XMLDocument root{true, tinyxml2::PRESERVE_WHITESPACE};
   tinyxml2::XMLDocument tail{true, tinyxml2::PRESERVE_WHITESPACE};
   tinyxml2::XMLDocument epilog{true, tinyxml2::PRESERVE_WHITESPACE};
   tinyxml2::XMLDocument child{true, tinyxml2::PRESERVE_WHITESPACE};  // reused: one child's DOM at a time
   std::size_t tail_begin = 0;  // after the root's last child
-
-  // tinyxml2 counts lines from 1 where it starts; the source's line of `at`, less one.
-  int newlines_before(std::size_t at) const {
-    return static_cast<int>(source.line_column(static_cast<std::uint32_t>(at)).line) - 1;
-  }
 };
 
 namespace {
@@ -173,21 +167,21 @@ ir::Comments Reader::each_setplay(Pieces& p, const SetplayHandler& handle) {
   // Comments before and after the root, and between its children, in the
   // order each_setplay(doc) meets them; nothing else there counts.
   auto comments = [&](const tinyxml2::XMLDocument& doc, std::size_t at) {
-    set_line_base(p.newlines_before(at));
+    set_piece_start(static_cast<std::uint32_t>(at));
     for (const XMLNode* n = doc.FirstChild(); n != nullptr; n = n->NextSibling()) {
       if (const auto* c = n->ToComment()) collect(c);
     }
   };
   const Outline& o = p.scan.outline;
   comments(p.prolog, 0);
-  set_line_base(p.newlines_before(o.root.begin));
+  set_piece_start(o.root.begin);
   if (root(p.root.RootElement())) {
     bool stop = false;
     std::size_t from = o.root_end;
     for (std::size_t k = 0; k < o.cuts.size() && !stop; from = o.cuts[k++]) {
       PrescanResult tags = prescan_tags(p.text, from, o.cuts[k]);
       if (!tags.ok) tags.tags.clear();  // lines only; cannot be, as the outline's scan found nothing
-      set_line_base(p.newlines_before(from));
+      set_piece_start(static_cast<std::uint32_t>(from));
       if (!parse(p.child, p.text.substr(from, o.cuts[k] - from))) {
         report(diag::xml_malformed(loc_line(p.child.ErrorLineNum()), describe(p.child)));
         return {};  // neither can this: the whole document would not parse either
@@ -234,7 +228,7 @@ ir::Comments xml::read_xml_each(const SourceManager& sources, FileId file, Diagn
   xml::PrescanResult scan = xml::prescan(source.text(), file, limit, diagnostics, xml::Record::outline);
   if (!scan.ok) return {};
   if (scan.outline.sliceable) {
-    xml::Pieces pieces{source.text(), scan, source};
+    xml::Pieces pieces{source.text(), scan};
     if (xml::parse_ahead(pieces)) return xml::Reader(source, file, diagnostics).each_setplay(pieces, handle);
   }
   // The same scan again, recording every tag: it reported nothing the first time.

@@ -11,6 +11,9 @@ Reader::Reader(const SourceFile& source, FileId file, DiagnosticEngine& diagnost
 const TagSpan* Reader::tag(const XMLElement* e) const { return static_cast<const TagSpan*>(e->GetUserData()); }
 
 Location Reader::loc_line(int line) const {
+  // Counted only when asked for: a document that reads cleanly never needs
+  // a line of tinyxml2's, nor the source's index of lines.
+  if (line > 0 && line_base_ < 0) line_base_ = static_cast<int>(source_.line_column(piece_start_).line) - 1;
   std::uint32_t n = line > 0 ? static_cast<std::uint32_t>(line + line_base_) : 1;
   std::uint32_t at = n <= source_.line_count() ? source_.line_start(n) : static_cast<std::uint32_t>(source_.text().size());
   return {file_, {at, at}, Precision::line};

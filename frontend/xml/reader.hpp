@@ -63,9 +63,12 @@ class Reader {
   // The same from the document's pieces, one child of the root parsed at a
   // time (document.cpp).
   ir::Comments each_setplay(Pieces& pieces, const SetplayHandler& handle);
-  // tinyxml2 counts lines from the start of the piece it parsed: this many
-  // newlines come before it.
-  void set_line_base(int newlines) { line_base_ = newlines; }
+  // tinyxml2 counts lines from the start of the piece it parsed, which
+  // starts at `offset` of the source.
+  void set_piece_start(std::uint32_t offset) {
+    piece_start_ = offset;
+    line_base_ = offset == 0 ? 0 : -1;
+  }
 
   // --- forms: each reads one construct from its element ---
   std::optional<ir::Setplay> setplay(const XMLElement* e);
@@ -165,7 +168,8 @@ class Reader {
   ir::Comments pending_;
   std::vector<ir::Comments*> sinks_;
   ir::Comments trailing_;
-  int line_base_ = 0;
+  std::uint32_t piece_start_ = 0;
+  mutable int line_base_ = 0;  // newlines before piece_start_; -1 until asked for
 };
 
 // The child elements of one element, one at a time: comments before each are
