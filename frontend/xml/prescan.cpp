@@ -1,6 +1,8 @@
 #include "prescan.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -13,16 +15,44 @@ namespace {
 
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-bool name_start(char c) {
+constexpr bool name_start(char c) {
   auto u = static_cast<unsigned char>(c);
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':' || u >= 0x80;
 }
-bool name_char(char c) { return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+constexpr bool name_char(char c) { return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
+
+// All eight bytes in [0x20, 0x80). No byte borrows in `w - 0x20...` unless
+// one is below 0x20, and the lowest that is then gets its high bit set.
+bool printable_ascii(const char* p) {
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  constexpr std::uint64_t k20 = 0x2020202020202020, k80 = 0x8080808080808080;
+  return ((w | (w - k20)) & k80) == 0;
+}
+
+// For prescan_tags, which spends its time here: name_char as a table, and
+// white space without a call.
+constexpr auto kNameChar = [] {
+  std::array<bool, 256> table{};
+  for (int c = 0; c < 256; ++c) table[static_cast<std::size_t>(c)] = name_char(static_cast<char>(c));
+  return table;
+}();
+
+inline std::size_t name_end_from(std::string_view t, std::size_t i) {
+  if (i >= t.size() || !name_start(t[i])) return i;
+  while (i < t.size() && kNameChar[static_cast<unsigned char>(t[i])]) ++i;
+  return i;
+}
+
+inline std::size_t skip_space_from(std::string_view t, std::size_t i) {
+  while (i < t.size() && (t[i] == ' ' || t[i] == '\n' || t[i] == '\t' || t[i] == '\r')) ++i;
+  return i;
+}
 
 class Scanner {
  public:
-  Scanner(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics)
-      : t_(text), file_(file), max_depth_(max_depth), diagnostics_(diagnostics) {}
+  Scanner(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics, Record record)
+      : t_(text), file_(file), max_depth_(max_depth), diagnostics_(diagnostics), record_(record) {}
 
   PrescanResult run() {
     check_bytes();
@@ -62,6 +92,11 @@ class Scanner {
   void check_bytes() {
     bool in_bad_run = false;
     for (std::size_t i = 0; i < t_.size();) {
+      if (i + 8 <= t_.size() && printable_ascii(t_.data() + i)) {  // eight at a time
+        in_bad_run = false;
+        i += 8;
+        continue;
+      }
       auto c = static_cast<unsigned char>(t_[i]);
       if ((c >= 0x20 && c < 0x80) || c == '\n' || c == '\t' || c == '\r') {  // the common case, quickly
         in_bad_run = false;
@@ -146,6 +181,7 @@ class Scanner {
   }
 
   void text(std::size_t begin, std::size_t end) {
+    if (open_.size() == 1 && skip_space(begin) < end) result_.outline.sliceable = false;
     if (open_.empty()) {
       std::size_t first = skip_space(begin);
       if (first < end) {
@@ -187,6 +223,7 @@ class Scanner {
 
   void cdata() {
     if (open_.empty()) return malformed(pos_, pos_ + 9, "a CDATA section outside the root element");
+    if (open_.size() == 1) result_.outline.sliceable = false;
     std::size_t end = t_.find("]]>", pos_ + 9);
     if (end == std::string_view::npos) return malformed(pos_, pos_ + 9, "this CDATA section is never closed with `]]>`");
     pos_ = end + 3;
@@ -244,9 +281,17 @@ class Scanner {
       fatal_ = true;
       return;
     }
-    result_.tags[top.tag].close_begin = static_cast<std::uint32_t>(pos_);
+    if (top.tag != kNoTag) result_.tags[top.tag].close_begin = static_cast<std::uint32_t>(pos_);
     bindings_.resize(top.scope);
     open_.pop_back();
+    if (record_ == Record::outline) {
+      if (open_.empty()) {
+        result_.outline.content_end = static_cast<std::uint32_t>(pos_);
+        result_.outline.after_root = static_cast<std::uint32_t>(gt + 1);
+      } else if (open_.size() == 1) {
+        result_.outline.cuts.push_back(static_cast<std::uint32_t>(gt + 1));
+      }
+    }
     pos_ = gt + 1;
   }
 
@@ -257,7 +302,14 @@ class Scanner {
     if (open_.empty() && root_seen_) {
       return malformed(pos_, name_end, fmt::format("a second root element `<{}>`: a document has one", name));
     }
-    TagSpan tag{name, static_cast<std::uint32_t>(pos_), static_cast<std::uint32_t>(name_end), 0, {}};
+    // One TagSpan reused: its attributes keep their capacity, so a tag
+    // costs no allocation unless it is kept.
+    TagSpan& tag = scratch_;
+    tag.name = name;
+    tag.begin = static_cast<std::uint32_t>(pos_);
+    tag.name_end = static_cast<std::uint32_t>(name_end);
+    tag.close_begin = 0;
+    tag.attributes.clear();
     std::size_t i = name_end;
     bool empty = false;
     for (;;) {
@@ -304,12 +356,22 @@ class Scanner {
       return;
     }
     root_seen_ = true;
+    const bool is_root = open_.empty();
     if (empty) {
       bindings_.resize(scope);
     } else {
-      open_.push_back({name, tag.begin, tag.name_end, scope, result_.tags.size()});
+      open_.push_back({name, tag.begin, tag.name_end, scope, record_ == Record::tags ? result_.tags.size() : kNoTag});
     }
-    result_.tags.push_back(std::move(tag));
+    if (record_ == Record::tags) {
+      result_.tags.push_back(tag);
+    } else if (is_root) {
+      Outline& o = result_.outline;
+      o.root = tag;
+      o.root_end = static_cast<std::uint32_t>(i);
+      if (empty) o.content_end = o.after_root = o.root_end;
+    } else if (empty && open_.size() == 1) {
+      result_.outline.cuts.push_back(static_cast<std::uint32_t>(i));
+    }
     pos_ = i;
   }
 
@@ -372,12 +434,14 @@ class Scanner {
     }
   }
 
+  static constexpr std::size_t kNoTag = static_cast<std::size_t>(-1);
+
   struct Open {
     std::string_view name;
     std::uint32_t begin = 0;
     std::uint32_t name_end = 0;
     std::size_t scope = 0;  // bindings_ before this element's declarations
-    std::size_t tag = 0;    // its TagSpan in result_.tags
+    std::size_t tag = 0;    // its TagSpan in result_.tags, or kNoTag
   };
 
   // The namespace declarations in scope, innermost last: a default
@@ -425,6 +489,8 @@ class Scanner {
   FileId file_;
   std::size_t max_depth_;
   DiagnosticEngine& diagnostics_;
+  Record record_;
+  TagSpan scratch_;  // the start tag being scanned
   std::size_t pos_ = 0;
   std::size_t start_ = 0;  // after a byte order mark
   bool ok_ = true;
@@ -438,8 +504,67 @@ class Scanner {
 
 }  // namespace
 
-PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics) {
-  return Scanner(text, file, max_depth, diagnostics).run();
+PrescanResult prescan(std::string_view text, FileId file, std::size_t max_depth, DiagnosticEngine& diagnostics,
+                      Record record) {
+  return Scanner(text, file, max_depth, diagnostics, record).run();
+}
+
+// Only where the tags are: in a document the scan found clean, text holds no
+// `<` and every markup ends where the scan found it ending, so each `<`
+// starts a comment, a CDATA section, an end tag or a start tag, and nothing
+// needs checking again. Anything else (which cannot be) returns ok false.
+PrescanResult prescan_tags(std::string_view t, std::size_t begin, std::size_t end) {
+  PrescanResult out;
+  std::vector<std::size_t> open;  // in out.tags
+  std::size_t i = begin;
+  auto fail = [&] {
+    out.ok = false;
+    return std::move(out);
+  };
+  while (i < end) {
+    const auto* lt = static_cast<const char*>(std::memchr(t.data() + i, '<', end - i));
+    if (lt == nullptr) break;
+    i = static_cast<std::size_t>(lt - t.data());
+    std::string_view rest = t.substr(i, 9);
+    std::size_t next = std::string_view::npos;
+    if (rest.starts_with("<!--")) {
+      if ((next = t.find("-->", i + 4)) == std::string_view::npos) return fail();
+      i = next + 3;
+    } else if (rest.starts_with("<![CDATA[")) {
+      if ((next = t.find("]]>", i + 9)) == std::string_view::npos) return fail();
+      i = next + 3;
+    } else if (rest.starts_with("</")) {
+      if (open.empty() || (next = t.find('>', i)) == std::string_view::npos) return fail();
+      out.tags[open.back()].close_begin = static_cast<std::uint32_t>(i);
+      open.pop_back();
+      i = next + 1;
+    } else {
+      std::size_t name_end = name_end_from(t, i + 1);
+      TagSpan tag{t.substr(i + 1, name_end - i - 1), static_cast<std::uint32_t>(i),
+                  static_cast<std::uint32_t>(name_end), 0, {}};
+      std::size_t j = skip_space_from(t, name_end);
+      while (j < end && t[j] != '>' && t[j] != '/') {
+        std::size_t attr_end = name_end_from(t, j);
+        std::size_t q = skip_space_from(t, skip_space_from(t, attr_end) + 1);  // after the `=`
+        if (attr_end == j || q >= end) return fail();
+        std::size_t close = t.find(t[q], q + 1);
+        if (close >= end) return fail();
+        tag.attributes.push_back({t.substr(j, attr_end - j), static_cast<std::uint32_t>(j),
+                                  static_cast<std::uint32_t>(q + 1), static_cast<std::uint32_t>(close)});
+        j = skip_space_from(t, close + 1);
+      }
+      if (j >= end) return fail();
+      if (t[j] == '>') {
+        open.push_back(out.tags.size());
+        i = j + 1;
+      } else {
+        i = j + 2;  // `/>`
+      }
+      out.tags.push_back(std::move(tag));
+    }
+  }
+  out.ok = open.empty();
+  return out;
 }
 
 }  // namespace setplay::xml
