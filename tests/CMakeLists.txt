@@ -10,6 +10,8 @@ target_link_libraries(setplay_unit_tests PRIVATE Catch2::Catch2WithMain setplay:
                       setplay::backends fmt::fmt)
 # The lexer is private to the frontend; its unit test reaches in on purpose.
 target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frontend/sexpr)
+# test_scan.cpp checks the lexer's scanners against the X3 rules that define them.
+target_link_libraries(setplay_unit_tests PRIVATE Boost::headers)
 # So is the field scene of the drawings (test_field_drawing.cpp).
 target_include_directories(setplay_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/backends/src)
 target_compile_definitions(setplay_unit_tests PRIVATE

@@ -10,16 +10,15 @@
 #include <fmt/format.h>
 
 #include "../common/lexical.hpp"
-#include "../common/lexical_grammar.hpp"
+#include "scan.hpp"
 
 namespace setplay::sexpr {
 
 namespace x3 = boost::spirit::x3;
 
 namespace grammar {
-using lexical::grammar::name;    // docs/language.md §1, shared with
-using lexical::grammar::number;  // is_setplay_name and is_setplay_number
-// Comparison operators are lexed as a maximal run, so that `=<` is one
+// Names and numbers are scanned by scan.hpp, checked against
+// lexical_grammar.hpp's X3 rules by tests/unit/test_scan.cpp. Comparison operators are lexed as a maximal run, so that `=<` is one
 // (unknown) operator rather than two stray characters.
 const auto op = x3::raw[+x3::ascii::char_("<>=!") | x3::lit('+')];
 }  // namespace grammar
@@ -33,12 +32,9 @@ std::size_t match(const Parser& parser, std::string_view text, std::size_t pos) 
   return pos;
 }
 
-bool is_name_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-         c == '.';
-}
+bool is_name_char(char c) { return scan::is(c, scan::kWordChar); }
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) { return scan::is(c, scan::kDigit); }
 
 // What skip_space_and_comments consumes or reports besides ' '.
 bool needs_skip(char c) {
@@ -224,7 +220,7 @@ Token Lexer::next() {
       return make(TokenKind::rparen, begin, pos_);
     }
     if (c == ':') {
-      std::size_t end = match(grammar::name, text_, pos_ + 1);
+      std::size_t end = scan::name_end(text_, pos_ + 1);
       if (end > pos_ + 1) {
         pos_ = end;
         Token k = make(TokenKind::keyword, begin, end);
@@ -233,7 +229,7 @@ Token Lexer::next() {
       }
     }
     if (is_digit(c) || ((c == '-' || c == '+') && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
-      std::size_t end = match(grammar::number, text_, pos_);
+      std::size_t end = scan::number_end(text_, pos_);
       // A number glued to name characters (`4.5.6`, `12ab`, `5.`) is one malformed token.
       std::size_t junk = end;
       while (junk < text_.size() && is_name_char(text_[junk])) ++junk;
@@ -244,7 +240,7 @@ Token Lexer::next() {
       }
       return make(TokenKind::number, begin, end);
     }
-    if (std::size_t end = match(grammar::name, text_, pos_); end > pos_) {
+    if (std::size_t end = scan::name_end(text_, pos_); end > pos_) {
       // A bad byte or a non-ASCII letter inside a word (`kic\0ker`, `réceiver`)
       // makes the whole word one error token, reported once.
       std::size_t word_end = end;
