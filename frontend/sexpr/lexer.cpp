@@ -101,7 +101,7 @@ void Lexer::check_text_bytes(std::size_t begin, std::size_t end) {
   }
 }
 
-void Lexer::skip_space_and_comments(Token& token) {
+void Lexer::skip_space_and_comments(SourceRange& comments) {
   // On locals, with runs of blanks first: a third of a pretty-printed file
   // is indentation.
   const char* const data = text_.data();
@@ -122,8 +122,8 @@ void Lexer::skip_space_and_comments(Token& token) {
     } else if (c == ';') {
       std::size_t end = comment_end(pos);
       check_text_bytes(pos, end);
-      if (!token.has_comments()) token.comments.begin = static_cast<std::uint32_t>(pos);
-      token.comments.end = static_cast<std::uint32_t>(end);
+      if (comments.end == comments.begin) comments.begin = static_cast<std::uint32_t>(pos);
+      comments.end = static_cast<std::uint32_t>(end);
       pos = end;
     } else if (c == '\0' || (static_cast<unsigned char>(c) >= 0x80 && utf8_sequence(text_, pos) == 0)) {
       // Bad bytes between tokens are reported and skipped like space.
@@ -165,15 +165,13 @@ SourceRange Lexer::first_comment(const Token& token) const {
   return {token.comments.begin, static_cast<std::uint32_t>(comment_end(token.comments.begin))};
 }
 
-Token Lexer::make(TokenKind kind, std::size_t begin, std::size_t end) {
-  Token t;
+void Lexer::make(Token& t, TokenKind kind, std::size_t begin, std::size_t end) const {
   t.kind = kind;
   t.range = {static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end)};
-  t.text = text_.substr(begin, end - begin);
-  return t;
+  t.text = std::string_view(text_.data() + begin, end - begin);
 }
 
-Token Lexer::lex_free_text(std::size_t open) {
+void Lexer::lex_free_text(Token& t, std::size_t open) {
   std::size_t depth = 0;
   for (std::size_t i = open; i < text_.size(); ++i) {
     if (text_[i] == '(') {
@@ -183,118 +181,138 @@ Token Lexer::lex_free_text(std::size_t open) {
       // Keep line bookkeeping right for the tokens after a multi-line text.
       if (auto nl = text_.rfind('\n', i); nl != std::string_view::npos && nl > open) line_begin_ = nl + 1;
       pos_ = i + 1;
-      Token t = make(TokenKind::free_text, open, pos_);
+      make(t, TokenKind::free_text, open, pos_);
       t.text = text_.substr(open + 1, i - open - 1);
-      return t;
+      return;
     }
   }
   diagnostics_.report(diag::unterminated_free_text(at(open, open + 1)));
   unterminated_text_ = true;
   pos_ = text_.size();
-  return make(TokenKind::error, open, text_.size());
+  make(t, TokenKind::error, open, text_.size());
+}
+
+// Inlined into next(): one call a token, not two.
+[[gnu::always_inline]] inline void Lexer::scan_token(Token& t) {
+  const std::size_t begin = pos_;
+  if (pos_ >= text_.size()) return make(t, TokenKind::eof, pos_, pos_);
+  char c = text_[pos_];
+  // `:version 2.1-beta`: the original library takes any non-blank token there.
+  if (after_version_key_ && c != ':' && lexical::is_version_char(c)) {
+    while (pos_ < text_.size() && lexical::is_version_char(text_[pos_])) ++pos_;
+    return make(t, TokenKind::name, begin, pos_);
+  }
+  if (c == '(') {
+    if (after_comment_key_) return lex_free_text(t, pos_);
+    ++pos_;
+    return make(t, TokenKind::lparen, begin, pos_);
+  }
+  if (c == ')') {
+    ++pos_;
+    return make(t, TokenKind::rparen, begin, pos_);
+  }
+  if (c == ':') {
+    std::size_t end = scan::name_end(text_, pos_ + 1);
+    if (end > pos_ + 1) {
+      pos_ = end;
+      make(t, TokenKind::keyword, begin, end);
+      t.text = std::string_view(text_.data() + begin + 1, end - begin - 1);
+      return;
+    }
+  }
+  if (is_digit(c) || ((c == '-' || c == '+') && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
+    std::size_t end = scan::number_end(text_, pos_);
+    // A number glued to name characters (`4.5.6`, `12ab`, `5.`) is one malformed token.
+    std::size_t junk = end;
+    while (junk < text_.size() && is_name_char(text_[junk])) ++junk;
+    pos_ = junk;
+    if (junk != end) {
+      diagnostics_.report(diag::malformed_number(at(begin, junk), text_.substr(begin, junk - begin)));
+      return make(t, TokenKind::error, begin, junk);
+    }
+    return make(t, TokenKind::number, begin, end);
+  }
+  if (std::size_t end = scan::name_end(text_, pos_); end > pos_) {
+    // A bad byte or a non-ASCII letter inside a word (`kic\0ker`, `réceiver`)
+    // makes the whole word one error token, reported once.
+    std::size_t word_end = end;
+    std::size_t bad = std::string_view::npos;
+    while (word_end < text_.size()) {
+      auto byte = static_cast<unsigned char>(text_[word_end]);
+      if (is_name_char(static_cast<char>(byte)) && byte != '.') {
+        ++word_end;
+      } else if (byte == 0 || byte >= 0x80) {
+        if (bad == std::string_view::npos) bad = word_end;
+        word_end += std::max<std::size_t>(1, byte == 0 ? 1 : utf8_sequence(text_, word_end));
+      } else {
+        break;
+      }
+    }
+    if (bad != std::string_view::npos) {
+      pos_ = word_end;
+      std::size_t n = utf8_sequence(text_, bad);
+      if (text_[bad] == '\0' || n == 0) {
+        report_bad_byte(bad);
+      } else {
+        diagnostics_.report(diag::unexpected_character(at(bad, bad + n), text_.substr(bad, n)));
+      }
+      return make(t, TokenKind::error, begin, word_end);
+    }
+    pos_ = end;
+    return make(t, TokenKind::name, begin, end);
+  }
+  if (std::size_t end = match(grammar::op, text_, pos_); end > pos_) {
+    pos_ = end;
+    return make(t, TokenKind::op, begin, end);
+  }
+  if (c == '"') {
+    std::size_t end = text_.find_first_of("\"\n", pos_ + 1);
+    end = (end == std::string_view::npos || text_[end] == '\n') ? std::min(end, text_.size()) : end + 1;
+    pos_ = end;
+    diagnostics_.report(diag::quoted_string(at(begin, end)));
+    return make(t, TokenKind::error, begin, end);
+  }
+  // Anything else: one character (a whole UTF-8 sequence if valid).
+  std::size_t n = std::max<std::size_t>(1, utf8_sequence(text_, pos_));
+  pos_ += n;
+  diagnostics_.report(diag::unexpected_character(at(begin, pos_), printable(text_.substr(begin, n))));
+  return make(t, TokenKind::error, begin, pos_);
 }
 
 Token Lexer::next() {
-  Token leading;  // collects comments
-  // One blank between tokens is the common case: no call for it.
-  while (pos_ < text_.size() && text_[pos_] == ' ') ++pos_;
-  if (pos_ < text_.size() && needs_skip(text_[pos_])) skip_space_and_comments(leading);
+  Token t;
+  next(t);
+  return t;
+}
+
+void Lexer::next(Token& t) {
+  // Every field of `t` is set here: the parser lexes into its current token.
+  SourceRange comments{};
+  {
+    // One blank between tokens is the common case: no call for it.
+    const char* const data = text_.data();
+    const std::size_t size = text_.size();
+    std::size_t pos = pos_;
+    while (pos < size && data[pos] == ' ') ++pos;
+    pos_ = pos;
+    if (pos < size && needs_skip(data[pos])) skip_space_and_comments(comments);
+  }
   const std::size_t line_begin = line_begin_;
   const bool first_on_line = !token_on_line_;
-  Token t = [&] {
-    std::size_t begin = pos_;
-    if (pos_ >= text_.size()) return make(TokenKind::eof, pos_, pos_);
-    char c = text_[pos_];
-    // `:version 2.1-beta`: the original library takes any non-blank token there.
-    if (after_version_key_ && c != ':' && lexical::is_version_char(c)) {
-      while (pos_ < text_.size() && lexical::is_version_char(text_[pos_])) ++pos_;
-      return make(TokenKind::name, begin, pos_);
-    }
-    if (c == '(') {
-      if (after_comment_key_) return lex_free_text(pos_);
-      ++pos_;
-      return make(TokenKind::lparen, begin, pos_);
-    }
-    if (c == ')') {
-      ++pos_;
-      return make(TokenKind::rparen, begin, pos_);
-    }
-    if (c == ':') {
-      std::size_t end = scan::name_end(text_, pos_ + 1);
-      if (end > pos_ + 1) {
-        pos_ = end;
-        Token k = make(TokenKind::keyword, begin, end);
-        k.text = text_.substr(begin + 1, end - begin - 1);
-        return k;
-      }
-    }
-    if (is_digit(c) || ((c == '-' || c == '+') && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
-      std::size_t end = scan::number_end(text_, pos_);
-      // A number glued to name characters (`4.5.6`, `12ab`, `5.`) is one malformed token.
-      std::size_t junk = end;
-      while (junk < text_.size() && is_name_char(text_[junk])) ++junk;
-      pos_ = junk;
-      if (junk != end) {
-        diagnostics_.report(diag::malformed_number(at(begin, junk), text_.substr(begin, junk - begin)));
-        return make(TokenKind::error, begin, junk);
-      }
-      return make(TokenKind::number, begin, end);
-    }
-    if (std::size_t end = scan::name_end(text_, pos_); end > pos_) {
-      // A bad byte or a non-ASCII letter inside a word (`kic\0ker`, `réceiver`)
-      // makes the whole word one error token, reported once.
-      std::size_t word_end = end;
-      std::size_t bad = std::string_view::npos;
-      while (word_end < text_.size()) {
-        auto byte = static_cast<unsigned char>(text_[word_end]);
-        if (is_name_char(static_cast<char>(byte)) && byte != '.') {
-          ++word_end;
-        } else if (byte == 0 || byte >= 0x80) {
-          if (bad == std::string_view::npos) bad = word_end;
-          word_end += std::max<std::size_t>(1, byte == 0 ? 1 : utf8_sequence(text_, word_end));
-        } else {
-          break;
-        }
-      }
-      if (bad != std::string_view::npos) {
-        pos_ = word_end;
-        std::size_t n = utf8_sequence(text_, bad);
-        if (text_[bad] == '\0' || n == 0) {
-          report_bad_byte(bad);
-        } else {
-          diagnostics_.report(diag::unexpected_character(at(bad, bad + n), text_.substr(bad, n)));
-        }
-        return make(TokenKind::error, begin, word_end);
-      }
-      pos_ = end;
-      return make(TokenKind::name, begin, end);
-    }
-    if (std::size_t end = match(grammar::op, text_, pos_); end > pos_) {
-      pos_ = end;
-      return make(TokenKind::op, begin, end);
-    }
-    if (c == '"') {
-      std::size_t end = text_.find_first_of("\"\n", pos_ + 1);
-      end = (end == std::string_view::npos || text_[end] == '\n') ? std::min(end, text_.size()) : end + 1;
-      pos_ = end;
-      diagnostics_.report(diag::quoted_string(at(begin, end)));
-      return make(TokenKind::error, begin, end);
-    }
-    // Anything else: one character (a whole UTF-8 sequence if valid).
-    std::size_t n = std::max<std::size_t>(1, utf8_sequence(text_, pos_));
-    pos_ += n;
-    diagnostics_.report(diag::unexpected_character(at(begin, pos_), printable(text_.substr(begin, n))));
-    return make(TokenKind::error, begin, pos_);
-  }();
-  after_comment_key_ = t.kind == TokenKind::keyword && t.text == "comment";
-  after_version_key_ = t.kind == TokenKind::keyword && t.text == "version";
-  t.comments = leading.comments;
+  scan_token(t);
+  if (t.kind == TokenKind::keyword) {
+    after_comment_key_ = t.text == "comment";
+    after_version_key_ = t.text == "version";
+  } else {
+    after_comment_key_ = false;
+    after_version_key_ = false;
+  }
+  t.comments = comments;
   t.prev_end = prev_end_;
   t.line_start = first_on_line;
   t.column = static_cast<std::uint32_t>(t.range.begin - line_begin + 1);
   token_on_line_ = true;
   if (t.kind != TokenKind::eof) prev_end_ = t.range.end;
-  return t;
 }
 
 }  // namespace setplay::sexpr

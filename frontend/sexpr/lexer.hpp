@@ -16,6 +16,9 @@ class Lexer {
   Lexer(std::string_view text, FileId file, DiagnosticEngine& diagnostics);
 
   Token next();
+  // The same into `token`, all of whose fields it sets: no copy of a token
+  // per token for the parser.
+  void next(Token& token);
   // The comments before `token`, one string per `;` line (trailing CRs
   // dropped), appended to `out`; where the first of them is.
   void comments(const Token& token, ir::Comments& out) const;
@@ -24,10 +27,13 @@ class Lexer {
   bool unterminated_text() const { return unterminated_text_; }
 
  private:
-  void skip_space_and_comments(Token& token);
+  // Extends `comments` over the `;` comments it skips.
+  void skip_space_and_comments(SourceRange& comments);
   std::size_t comment_end(std::size_t semicolon) const;
-  Token make(TokenKind kind, std::size_t begin, std::size_t end);
-  Token lex_free_text(std::size_t open);
+  // The token at pos_, after the blanks: its kind, range and text.
+  void scan_token(Token& t);
+  void make(Token& t, TokenKind kind, std::size_t begin, std::size_t end) const;
+  void lex_free_text(Token& t, std::size_t open);
   // Checks bytes that may hold any UTF-8 text (comments, free text).
   void check_text_bytes(std::size_t begin, std::size_t end);
   void report_bad_byte(std::size_t at);

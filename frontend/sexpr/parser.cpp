@@ -19,7 +19,7 @@ constexpr std::size_t kMaxEnclosingNotes = 3;
 
 Parser::Parser(std::string_view text, FileId file, DiagnosticEngine& diagnostics, const ReadOptions& options)
     : lexer_(text, file, diagnostics), file_(file), diagnostics_(diagnostics), options_(options) {
-  tok_ = lexer_.next();
+  lexer_.next(tok_);
 }
 
 void Parser::advance() {
@@ -32,16 +32,16 @@ void Parser::advance() {
   if (tok_.kind == TokenKind::eof) return;
   if (tok_.kind == TokenKind::free_text) last_free_text_ = tok_;
   if (peeked_) {
-    tok_ = std::move(*peeked_);
+    tok_ = *peeked_;
     peeked_.reset();
   } else {
-    tok_ = lexer_.next();
+    lexer_.next(tok_);
   }
 }
 
 std::string_view Parser::peek_head() const {
   if (tok_.kind != TokenKind::lparen) return {};
-  if (!peeked_) peeked_ = lexer_.next();
+  if (!peeked_) lexer_.next(peeked_.emplace());
   if (peeked_->kind == TokenKind::name || (peeked_->kind == TokenKind::op && peeked_->text == "+")) {
     return peeked_->text;
   }
