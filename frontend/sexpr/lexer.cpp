@@ -37,9 +37,7 @@ bool is_name_char(char c) { return scan::is(c, scan::kWordChar); }
 bool is_digit(char c) { return scan::is(c, scan::kDigit); }
 
 // What skip_space_and_comments consumes or reports besides ' '.
-bool needs_skip(char c) {
-  return c == '\n' || c == '\t' || c == '\r' || c == ';' || c == '\0' || static_cast<unsigned char>(c) >= 0x80;
-}
+bool needs_skip(char c) { return scan::is(c, scan::kNotBlank); }
 
 // Length of a valid UTF-8 sequence at s[i], 0 if invalid.
 std::size_t utf8_sequence(std::string_view s, std::size_t i) { return decode_utf8(s, i).length; }

@@ -361,7 +361,7 @@ std::optional<std::size_t> KeywordArgs::next() {
       end_ = p.close(form_);
       if (at_paren && p.kind() == TokenKind::keyword && accepts(p.tok().text)) {
         auto it = std::find_if(keys_.begin(), keys_.end(), [&](const KeySpec& k) { return k.name == p.tok().text; });
-        if (!seen_[static_cast<std::size_t>(it - keys_.begin())] &&
+        if (!seen(static_cast<std::size_t>(it - keys_.begin())) &&
             p.reopen_for_keyword(form_, SourceRange{end_ - 1, end_})) {
           p.open_.back().keys = keys_;
           continue;
@@ -388,7 +388,7 @@ std::optional<std::size_t> KeywordArgs::next() {
       // only turn the misspelling into a repeated key.
       std::vector<std::string_view> names;
       for (std::size_t i = 0; i < keys_.size(); ++i) {
-        if (!seen_[i]) names.push_back(keys_[i].name);
+        if (!seen(i)) names.push_back(keys_[i].name);
       }
       auto d = diag::unknown_keyword(p.loc(t.range), fmt::format(":{}", t.text), form_.head);
       auto near = nearest(t.text, names);
@@ -401,21 +401,22 @@ std::optional<std::size_t> KeywordArgs::next() {
       // not also reported for lacking that keyword.
       it = near ? std::find_if(keys_.begin(), keys_.end(), [&](const KeySpec& k) { return k.name == *near; })
                 : keys_.end();
-      if (it == keys_.end() || seen_[static_cast<std::size_t>(it - keys_.begin())]) {
+      if (it == keys_.end() || seen(static_cast<std::size_t>(it - keys_.begin()))) {
         p.advance();
         if (!p.at_value_end()) p.skip_datum();
         continue;
       }
     }
     auto index = static_cast<std::size_t>(it - keys_.begin());
-    if (seen_[index]) {
+    if (seen(index)) {
       p.report(diag::repeated_keyword(p.loc(t.range), fmt::format(":{}", t.text), form_.head)
-                   .note(p.loc(*seen_[index]), "first given here"));
+                   .note(p.loc(key_ranges_[index]), "first given here"));
       p.advance();
       if (!p.at_value_end()) p.skip_datum();
       continue;
     }
-    seen_[index] = t.range;
+    seen_ |= 1U << index;
+    key_ranges_[index] = t.range;
     if (index < last_index_ && !misorder_noted_) {
       p.note_spelling(ir::SpellingNote::Kind::key_out_of_order, t.range, form_.head);
       misorder_noted_ = true;
@@ -438,7 +439,7 @@ std::uint32_t KeywordArgs::finish() {
   // A form cut short by the end of the file lacks keywords because of that.
   if (!parser_.stopped() && !parser_.truncated()) {
     for (std::size_t i = 0; i < keys_.size(); ++i) {
-      if (keys_[i].required && !seen_[i]) {
+      if (keys_[i].required && !seen(i)) {
         parser_.report(diag::missing_keyword(parser_.loc(form_.head_range), form_.head,
                                              fmt::format(":{}", keys_[i].name)));
       }

@@ -195,17 +195,20 @@ class KeywordArgs {
   std::optional<std::size_t> next();
   // Reports missing required keywords and closes the form; returns its end.
   std::uint32_t finish();
-  bool seen(std::size_t index) const { return seen_[index].has_value(); }
+  bool seen(std::size_t index) const { return (seen_ >> index & 1U) != 0; }
   bool accepts(std::string_view key) const;
-  SourceRange key_range(std::size_t index) const { return seen_[index].value_or(SourceRange{}); }
+  SourceRange key_range(std::size_t index) const { return seen(index) ? key_ranges_[index] : SourceRange{}; }
 
  private:
   Parser& parser_;
   const Parser::Form& form_;
   std::span<const KeySpec> keys_;
   // Fixed room instead of a vector: one allocation less for every form read.
+  // A bit a key for "given", so that a form starts with one word to clear;
+  // key_ranges_[i] holds only once bit i is set.
   static constexpr std::size_t kMaxKeys = 16;
-  std::array<std::optional<SourceRange>, kMaxKeys> seen_{};
+  std::uint32_t seen_ = 0;
+  std::array<SourceRange, kMaxKeys> key_ranges_;
   std::size_t last_index_ = 0;
   bool misorder_noted_ = false;
   bool closed_ = false;

@@ -18,6 +18,7 @@ enum ByteClass : std::uint8_t {
   kNameRest = 2,   // a-z A-Z 0-9 _ -
   kDigit = 4,      // 0-9
   kWordChar = 8,   // a name byte or `.`: what glues to a number (`4.5.6`, `12ab`)
+  kNotBlank = 16,  // what the lexer's space skipping handles besides ' ': \n \t \r ; NUL, non-ASCII
 };
 
 inline constexpr std::array<std::uint8_t, 256> kClasses = [] {
@@ -30,6 +31,7 @@ inline constexpr std::array<std::uint8_t, 256> kClasses = [] {
     if (alpha || digit || c == '_' || c == '-') k |= kNameRest;
     if (digit) k |= kDigit;
     if (alpha || digit || c == '_' || c == '-' || c == '.') k |= kWordChar;
+    if (c == '\n' || c == '\t' || c == '\r' || c == ';' || c == 0 || c >= 0x80) k |= kNotBlank;
     t[static_cast<std::size_t>(c)] = k;
   }
   return t;
