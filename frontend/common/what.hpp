@@ -34,7 +34,7 @@ class What {
     switch (style_) {
       case Style::phrase: break;
       case Style::key: return fmt::format("`:{}`", text_);
-      case Style::plain_key: return fmt::format(":{}", text_);
+      case Style::plain_key: return std::string(":").append(text_);  // a spelling note's, per list read
       case Style::value_of: return fmt::format("the `{}` value", text_);
       case Style::code: return fmt::format("`{}`", text_);
       case Style::element_value_of: return fmt::format("the `<{}>` value", text_);
