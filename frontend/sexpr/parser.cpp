@@ -22,7 +22,7 @@ Parser::Parser(std::string_view text, FileId file, DiagnosticEngine& diagnostics
   lexer_.next(tok_);
 }
 
-void Parser::advance() {
+void Parser::advance_slow() {
   if (tok_.has_comments()) {
     ir::Comments& sink = sinks_.empty() ? orphan_comments_ : *sinks_.back();
     note_spelling(ir::SpellingNote::Kind::line_comment, lexer_.first_comment(tok_));

@@ -99,7 +99,16 @@ class Parser {
   // --- tokens and diagnostics ---
   const Token& tok() const { return tok_; }
   TokenKind kind() const { return tok_.kind; }
-  void advance();
+  // Moves to the next token. Inline for the common case (no comments to
+  // hand on, no look-ahead, not at the end or after free text): a call less
+  // for every token.
+  void advance() {
+    if (tok_.has_comments() || peeked_ || tok_.kind == TokenKind::eof || tok_.kind == TokenKind::free_text) {
+      advance_slow();
+    } else {
+      lexer_.next(tok_);
+    }
+  }
   Location loc(SourceRange range) const { return {file_, range, Precision::column}; }
   // Once the end of the file has been reported as cutting forms short,
   // anything else the reader finds is a consequence and is not reported.
@@ -142,6 +151,7 @@ class Parser {
     std::span<const KeySpec> keys;
   };
 
+  void advance_slow();
   void report_unclosed_at_eof();
   bool report_runaway_free_text();
   // Skips a balanced form from the current `(`; `depth` forms are already open.
