@@ -1,5 +1,7 @@
-// The lexical layer is Spirit X3: one small parser per token class, run at the
-// current position. Everything above tokens is hand-written recursive descent
+// The lexical rules are Spirit X3's (../common/lexical_grammar.hpp): operators
+// are lexed by running X3 at the current position, names and numbers by the
+// scanners of scan.hpp, which test_scan.cpp checks against the X3 rules.
+// Everything above tokens is hand-written recursive descent
 // (parser.cpp), which gives better recovery and "did you mean" than X3's
 // expectation failures; see docs/architecture.md.
 #include "lexer.hpp"
