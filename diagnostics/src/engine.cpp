@@ -110,10 +110,16 @@ bool DiagnosticPolicy::is_enabled(DiagnosticKind kind) const {
   return listed(enabled) || !listed(disabled);
 }
 
-void DiagnosticEngine::report(Diagnostic diagnostic) {
-  if (limit_reached_) return;
+namespace {
+void elide_quotes(Diagnostic& diagnostic) {
   elide_long_quotes(diagnostic.message);
   for (Note& note : diagnostic.notes) elide_long_quotes(note.message);
+}
+}  // namespace
+
+void DiagnosticEngine::report(Diagnostic diagnostic) {
+  if (limit_reached_) return;
+  elide_quotes(diagnostic);
   admit(std::move(diagnostic));
 }
 
@@ -131,11 +137,8 @@ void DiagnosticEngine::admit_all(std::vector<Diagnostic>& batch, bool from_file)
     if (diagnostics_.capacity() < needed) diagnostics_.reserve(std::max(needed, 2 * diagnostics_.capacity()));
     for (Diagnostic& d : batch) {
       if (from_file && d.kind == DiagnosticKind::too_many_errors) continue;
-      if (from_file) {
-        admit(std::move(d));
-      } else {
-        report(std::move(d));
-      }
+      if (!from_file) elide_quotes(d);
+      admit(std::move(d));
     }
     return;
   }
@@ -144,10 +147,7 @@ void DiagnosticEngine::admit_all(std::vector<Diagnostic>& batch, bool from_file)
   for (std::size_t i = 0; i < diagnostics_.size(); ++i) {
     Diagnostic& d = diagnostics_[i];
     if (from_file && d.kind == DiagnosticKind::too_many_errors) continue;
-    if (!from_file) {
-      elide_long_quotes(d.message);
-      for (Note& note : d.notes) elide_long_quotes(note.message);
-    }
+    if (!from_file) elide_quotes(d);
     if (!accept(d)) continue;
     if (kept != i) diagnostics_[kept] = std::move(d);
     ++kept;
