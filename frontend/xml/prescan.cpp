@@ -30,8 +30,7 @@ bool printable_ascii(const char* p) {
   return ((w | (w - k20)) & k80) == 0;
 }
 
-// For prescan_tags, which spends its time here: name_char as a table, and
-// white space without a call.
+// Where the scans spend their time: name_char as a table.
 constexpr auto kNameChar = [] {
   std::array<bool, 256> table{};
   for (int c = 0; c < 256; ++c) table[static_cast<std::size_t>(c)] = name_char(static_cast<char>(c));
@@ -45,7 +44,7 @@ inline std::size_t name_end_from(std::string_view t, std::size_t i) {
 }
 
 inline std::size_t skip_space_from(std::string_view t, std::size_t i) {
-  while (i < t.size() && (t[i] == ' ' || t[i] == '\n' || t[i] == '\t' || t[i] == '\r')) ++i;
+  while (i < t.size() && is_xml_space(t[i])) ++i;
   return i;
 }
 
@@ -124,16 +123,8 @@ class Scanner {
     }
   }
 
-  std::size_t skip_space(std::size_t i) const {
-    while (i < t_.size() && is_xml_space(t_[i])) ++i;
-    return i;
-  }
-
-  std::size_t scan_name(std::size_t i) const {
-    if (i >= t_.size() || !name_start(t_[i])) return i;
-    while (i < t_.size() && name_char(t_[i])) ++i;
-    return i;
-  }
+  std::size_t skip_space(std::size_t i) const { return skip_space_from(t_, i); }
+  std::size_t scan_name(std::size_t i) const { return name_end_from(t_, i); }
 
   // `&...;` at i, inside [i, end). Returns where the reference ends.
   std::size_t reference(std::size_t i, std::size_t end) {

@@ -10,8 +10,6 @@ bool is_xml_char(std::uint32_t code) {
   return code != 0xFFFE && code != 0xFFFF && code <= 0x10FFFF;
 }
 
-bool is_xml_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-
 std::string_view trim_xml_space(std::string_view s) {
   while (!s.empty() && is_xml_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_xml_space(s.back())) s.remove_suffix(1);

@@ -18,7 +18,8 @@ using Utf8 = Utf8Char;  // one decoder for every reader: setplay/diagnostics/utf
 
 // XML 1.0's Char production.
 bool is_xml_char(std::uint32_t code);
-bool is_xml_space(char c);
+// Inline: the prescan tests every blank between markup with it.
+inline bool is_xml_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 std::string_view trim_xml_space(std::string_view s);
 
 // For messages: without surrounding white space, at most 40 characters.
